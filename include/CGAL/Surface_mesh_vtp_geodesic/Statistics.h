@@ -1,0 +1,48 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_STATISTICS_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_STATISTICS_H
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  Counters of one call to `Surface_mesh_vtp_geodesic::propagate()`.
+*/
+struct Statistics
+{
+  /// windows propagated: one window across one triangle onto one opposite edge counts once
+  std::size_t windows_propagated = 0;
+  /// windows created at sources and pseudo-sources
+  std::size_t windows_from_pseudo_sources = 0;
+  /// window parts removed by Rule 1 (one angle two sides) before propagation
+  std::size_t pruned_rule_1 = 0;
+  /// windows removed by Rule 2 (pairwise checks inside a propagated list)
+  std::size_t pruned_rule_2 = 0;
+  /// windows removed by Rule 3 (pairwise checks where two lists merge)
+  std::size_t pruned_rule_3 = 0;
+  /// windows removed by checking with vertices (Case 12)
+  std::size_t pruned_vertex_check = 0;
+  /// windows too thin to carry a path (see the traits' tolerances)
+  std::size_t dropped_degenerate = 0;
+  /// largest number of windows alive at once
+  std::size_t peak_live_windows = 0;
+  /// vertices taken from the priority queue
+  std::size_t vertices_popped = 0;
+  /// times a source or pseudo-source emitted windows (a pseudo-source again when its distance improves)
+  std::size_t pseudo_source_emissions = 0;
+  /// seconds spent building the internal mesh (layouts, pseudo-source classification)
+  double preprocessing_time_s = 0;
+  /// seconds spent propagating
+  double propagation_time_s = 0;
+};
+
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_STATISTICS_H

@@ -1,0 +1,130 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_TRAITS_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_TRAITS_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/pruning_rules.h>
+#include <CGAL/number_utils.h>
+
+#include <cmath>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+
+/// The planar layout of a triangle ABC in the frame of its edge AB:
+/// A = (0,0), B = (length,0), C = (apex_x, apex_y) with apex_y >= 0.
+template <class FT>
+struct Triangle_layout_2
+{
+  FT length;
+  FT apex_x;
+  FT apex_y;
+};
+
+/// Lays out a 3D triangle in the frame of its first edge.  Uses the dot and
+/// cross products of the edge vectors, which stay accurate for needle
+/// triangles (the law of cosines does not).
+template <class K>
+class Compute_triangle_layout_2
+{
+public:
+  typedef typename K::FT FT;
+  typedef typename K::Point_3 Point_3;
+  typedef Triangle_layout_2<FT> result_type;
+
+  explicit Compute_triangle_layout_2(const K& k = K()) : m_kernel(k) {}
+
+  result_type operator()(const Point_3& a, const Point_3& b, const Point_3& c) const
+  {
+    typename K::Construct_vector_3 vector = m_kernel.construct_vector_3_object();
+    typename K::Compute_scalar_product_3 dot = m_kernel.compute_scalar_product_3_object();
+    typename K::Construct_cross_product_vector_3 cross = m_kernel.construct_cross_product_vector_3_object();
+    typename K::Compute_squared_length_3 squared_length = m_kernel.compute_squared_length_3_object();
+
+    const typename K::Vector_3 ab = vector(a, b), ac = vector(a, c);
+    result_type l;
+    l.length = CGAL::sqrt(squared_length(ab));
+    if(l.length > FT(0)) {
+      l.apex_x = dot(ab, ac) / l.length;
+      l.apex_y = CGAL::sqrt(squared_length(cross(ab, ac))) / l.length;
+    } else {
+      // A zero-length edge: nothing crosses it; keep C at its distance from A.
+      l.apex_x = FT(0);
+      l.apex_y = CGAL::sqrt(squared_length(ac));
+    }
+    return l;
+  }
+
+private:
+  K m_kernel;
+};
+
+} // namespace Surface_mesh_vtp_geodesics_3
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  \cgalModels `SurfaceMeshVtpGeodesicTraits_3`
+
+  The default traits class of `CGAL::Surface_mesh_vtp_geodesic`.  It derives
+  from the kernel `K` and adds the package's functors and tolerances.
+  `K::FT` must support `CGAL::sqrt` (any floating-point kernel such as
+  `Exact_predicates_inexact_constructions_kernel` or `Simple_cartesian<double>`).
+
+  \tparam K a model of `Kernel`
+  \tparam PruningRules the rule set tag; `Surface_mesh_vtp_geodesics_3::Vtp_pruning` by default
+*/
+template <class K, class PruningRules = Surface_mesh_vtp_geodesics_3::Vtp_pruning>
+class Surface_mesh_vtp_geodesic_traits : public K
+{
+public:
+  typedef K Kernel;
+  typedef typename K::FT FT;
+  typedef typename K::Point_3 Point_3;
+  typedef PruningRules Pruning_rules;
+  typedef Surface_mesh_vtp_geodesics_3::Triangle_layout_2<FT> Triangle_layout_2;
+  typedef Surface_mesh_vtp_geodesics_3::Compute_triangle_layout_2<K> Compute_triangle_layout_2;
+
+  Surface_mesh_vtp_geodesic_traits() {}
+  explicit Surface_mesh_vtp_geodesic_traits(const K& k) : K(k) {}
+
+  Compute_triangle_layout_2 compute_triangle_layout_2_object() const
+  { return Compute_triangle_layout_2(static_cast<const K&>(*this)); }
+
+  /// \name Tolerances
+  /// All tolerances of the package, each relative to a length of the mesh.
+  /// @{
+
+  /// A window shorter than this fraction of its edge carries a pencil of
+  /// rays too thin to matter (the distance error of dropping it is of the
+  /// order of the square of its width) and is not propagated.
+  static double relative_window_length_tolerance() { return 1e-12; }
+
+  /// Two path lengths are ordered only if they differ by more than this
+  /// fraction: every pruning needs a strict win, and a rounding-level win
+  /// at a tie could discard a window whose replacement no window carries.
+  /// Computed lengths are accurate to about 1e-15 relative.
+  static double relative_distance_tolerance() { return 1e-11; }
+
+  /// A vertex is a saddle, hence a pseudo-source, if its angle sum exceeds
+  /// 2 pi by more than this (relative) amount.  Treating a saddle of excess
+  /// eps as flat changes distances by O(eps^2); rounding puts the angle sum
+  /// of flat vertices within 1e-15 of 2 pi.
+  static double relative_saddle_angle_tolerance() { return 1e-10; }
+
+  bool is_saddle_angle_sum(double angle_sum) const
+  {
+    const double two_pi = 6.283185307179586476925286766559;
+    return angle_sum > two_pi * (1 + relative_saddle_angle_tolerance());
+  }
+  /// @}
+};
+
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_TRAITS_H

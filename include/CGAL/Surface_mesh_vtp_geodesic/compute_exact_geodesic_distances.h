@@ -1,0 +1,70 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_COMPUTE_EXACT_GEODESIC_DISTANCES_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_COMPUTE_EXACT_GEODESIC_DISTANCES_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <boost/range/has_range_iterator.hpp>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  Writes into `vdm` the exact geodesic distance from every vertex of `tm` to
+  the nearest vertex of `sources` (`+infinity` where none is reachable).
+
+  \param tm a triangle mesh
+  \param vdm a writable vertex property map with a floating-point value type
+  \param sources a vertex, or a range of vertices
+  \param np optional `vertex_point_map` and `geom_traits`
+*/
+template <class TriangleMesh, class VertexDistanceMap, class SourceRange,
+          class CGAL_NP_TEMPLATE_PARAMETERS>
+void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap vdm,
+                                      const SourceRange& sources,
+                                      const CGAL_NP_CLASS& np = parameters::default_values()
+#ifndef DOXYGEN_RUNNING
+                                      , typename std::enable_if<boost::has_range_const_iterator<SourceRange>::value>::type* = nullptr
+#endif
+                                      )
+{
+  typedef typename GetVertexPointMap<TriangleMesh, CGAL_NP_CLASS>::const_type VPM;
+  typedef typename GetGeomTraits<TriangleMesh, CGAL_NP_CLASS>::type Kernel;
+  typedef Surface_mesh_vtp_geodesic_traits<Kernel> Traits;
+  Surface_mesh_vtp_geodesic<TriangleMesh, Traits, VPM> geodesic(
+    tm,
+    parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                 get_const_property_map(vertex_point, tm)),
+    Traits(parameters::choose_parameter<Kernel>(parameters::get_parameter(np, internal_np::geom_traits))));
+  geodesic.add_sources(sources);
+  geodesic.propagate();
+  geodesic.fill_vertex_distances(vdm);
+}
+
+#ifndef DOXYGEN_RUNNING
+template <class TriangleMesh, class VertexDistanceMap, class CGAL_NP_TEMPLATE_PARAMETERS>
+void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap vdm,
+                                      typename boost::graph_traits<TriangleMesh>::vertex_descriptor source,
+                                      const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  const typename boost::graph_traits<TriangleMesh>::vertex_descriptor one[] = { source };
+  compute_exact_geodesic_distances(tm, vdm, one, np);
+}
+#endif
+
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_COMPUTE_EXACT_GEODESIC_DISTANCES_H

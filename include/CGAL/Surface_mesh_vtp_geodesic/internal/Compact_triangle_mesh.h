@@ -1,0 +1,165 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// The propagation works on a flat copy of the mesh: halfedge h = 3*f + i runs
+// from corner i to corner i+1 of face f, and carries the planar layout of its
+// face in its own frame.  Building it once makes the hot loop independent of
+// the FaceGraph model (Surface_mesh, Polyhedron_3, ...).
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_COMPACT_TRIANGLE_MESH_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_COMPACT_TRIANGLE_MESH_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
+
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+inline Index next_halfedge(Index h) { return h - h % 3 + (h % 3 + 1) % 3; }
+inline Index prev_halfedge(Index h) { return h - h % 3 + (h % 3 + 2) % 3; }
+inline Index face_of(Index h) { return h / 3; }
+
+template <class FT>
+struct Compact_triangle_mesh
+{
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_faces = 0;
+
+  // Per halfedge.
+  std::vector<Index> source;     // vertex at the start of the halfedge
+  std::vector<Index> opposite;   // null_index on the border
+  std::vector<FT> length;        // |AB|, identical on both sides of an edge
+  std::vector<FT> apex_x;        // opposite vertex C in the frame of AB:
+  std::vector<FT> apex_y;        // A = (0,0), B = (length,0), apex_y >= 0
+
+  // Per vertex: the halfedges leaving it (one per incident face corner).
+  std::vector<Index> corner_begin;
+  std::vector<Index> corners;
+  std::vector<unsigned char> is_pseudo_source;   // border, saddle or non-manifold
+
+  Index apex(Index h) const { return source[prev_halfedge(h)]; }
+
+  template <class TriangleMesh, class VertexIndexMap, class VertexPointMap, class Traits>
+  void build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, const Traits& traits)
+  {
+    typedef boost::graph_traits<TriangleMesh> GT;
+    typedef typename GT::halfedge_descriptor halfedge_descriptor;
+    typedef typename GT::face_descriptor face_descriptor;
+
+    number_of_vertices = num_vertices(tm);
+    number_of_faces = num_faces(tm);
+    const std::size_t nh = 3 * number_of_faces;
+    source.assign(nh, null_index);
+    opposite.assign(nh, null_index);
+    length.assign(nh, FT(0));
+    apex_x.assign(nh, FT(0));
+    apex_y.assign(nh, FT(0));
+
+    typedef CGAL::dynamic_halfedge_property_t<Index> Halfedge_tag;
+    typename boost::property_map<TriangleMesh, Halfedge_tag>::const_type hid = get(Halfedge_tag(), tm);
+    std::vector<halfedge_descriptor> first_halfedge;
+    first_halfedge.reserve(number_of_faces);
+
+    Index f = 0;
+    for(face_descriptor fd : faces(tm)) {
+      halfedge_descriptor h0 = halfedge(fd, tm);
+      int k = 0;
+      for(halfedge_descriptor h : halfedges_around_face(h0, tm)) {
+        if(k == 3)
+          throw std::invalid_argument("Surface_mesh_vtp_geodesic: the mesh has a face that is not a triangle");
+        put(hid, h, 3 * f + k);
+        source[3 * f + k] = static_cast<Index>(get(vim, CGAL::source(h, tm)));
+        ++k;
+      }
+      if(k != 3)
+        throw std::invalid_argument("Surface_mesh_vtp_geodesic: the mesh has a face that is not a triangle");
+      first_halfedge.push_back(h0);
+      ++f;
+    }
+
+    typename Traits::Compute_triangle_layout_2 layout = traits.compute_triangle_layout_2_object();
+    for(Index fi = 0; fi < static_cast<Index>(number_of_faces); ++fi) {
+      halfedge_descriptor h = first_halfedge[fi];
+      for(int k = 0; k < 3; ++k, h = next(h, tm)) {
+        const Index ih = 3 * fi + k;
+        halfedge_descriptor o = CGAL::opposite(h, tm);
+        if(!is_border(o, tm)) opposite[ih] = get(hid, o);
+        typename Traits::Triangle_layout_2 l =
+          layout(get(vpm, CGAL::source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
+        length[ih] = l.length;
+        apex_x[ih] = l.apex_x;
+        apex_y[ih] = l.apex_y;
+      }
+    }
+
+    build_vertex_corners();
+    classify_vertices(traits);
+  }
+
+private:
+  void build_vertex_corners()
+  {
+    corner_begin.assign(number_of_vertices + 1, 0);
+    for(Index v : source) ++corner_begin[v + 1];
+    for(std::size_t v = 0; v < number_of_vertices; ++v) corner_begin[v + 1] += corner_begin[v];
+    corners.assign(source.size(), null_index);
+    std::vector<Index> fill(corner_begin.begin(), corner_begin.end() - 1);
+    for(Index h = 0; h < static_cast<Index>(source.size()); ++h) corners[fill[source[h]]++] = h;
+  }
+
+  // Shortest paths can bend only at border, saddle (angle sum above 2 pi)
+  // and non-manifold vertices: those become pseudo-sources.
+  template <class Traits>
+  void classify_vertices(const Traits& traits)
+  {
+    is_pseudo_source.assign(number_of_vertices, 0);
+    std::vector<unsigned char> seen(source.size(), 0);
+    for(std::size_t v = 0; v < number_of_vertices; ++v) {
+      const Index b = corner_begin[v], e = corner_begin[v + 1];
+      if(b == e) continue;
+      double angle_sum = 0;
+      bool border = false;
+      for(Index c = b; c < e; ++c) {
+        const Index h = corners[c];
+        angle_sum += std::atan2(CGAL::to_double(apex_y[h]), CGAL::to_double(apex_x[h]));
+        if(opposite[h] == null_index || opposite[prev_halfedge(h)] == null_index) border = true;
+      }
+      // A manifold interior vertex has a single fan: walking across the
+      // incoming halfedges from one corner visits every corner.
+      Index visited = 0;
+      if(!border) {
+        Index h = corners[b];
+        do {
+          seen[h] = 1;
+          ++visited;
+          h = opposite[prev_halfedge(h)];
+        } while(h != null_index && !seen[h]);
+        for(Index c = b; c < e; ++c) seen[corners[c]] = 0;
+      }
+      const bool non_manifold = !border && visited != e - b;
+      is_pseudo_source[v] = border || non_manifold || traits.is_saddle_angle_sum(angle_sum);
+    }
+  }
+};
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_COMPACT_TRIANGLE_MESH_H

@@ -1,0 +1,151 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// Rule 2 and Rule 3 of Qin et al. 2016: pairwise pruning of two windows that
+// crossed the same triangle onto the same edge (Fig. 3, Cases 1-6), and the
+// checking with vertices (Case 12).
+//
+// Every test below is an instance of Proposition A.1 (a)/(e): let R be a
+// boundary ray of window U, from its entry point on the triangle boundary to
+// its end K on the output edge.  If U is strictly shorter than window V at K,
+//     sigma_U + |p K| < sigma_V + |q K|,
+// then U is strictly shorter than V at every point X of R (triangle
+// inequality on |q X| + |X K|), so every ray of V that crosses R is not a
+// shortest path beyond X.  Inside a triangle, two chords from the boundary
+// path (the two edges other than the output edge) to the output edge cross
+// iff their orders along the path and along the output edge disagree; a
+// ray's position along that path is its "key".  So with k = key(R):
+//   all keys of V >= k  =>  the rays of V ending before K are redundant,
+//   all keys of V <= k  =>  the rays of V ending after K are redundant.
+// This covers Cases 1-6 without solving the quadratic of MMP trimming, for
+// any relative order of the two windows, and is what makes the order-free
+// merges safe.  Where U dominates V over a whole overlap (convexity of the
+// distance along a line bounds both functions), V is trimmed pointwise.
+//
+// Every comparison asks for a margin (Distance_margin): a rounding-level
+// "win" at a tie would remove rays whose replacement, a path bent at the
+// crossing point, is carried by no window.  Near-ties are kept: pruning less
+// costs time, never correctness.
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_PAIRWISE_WINDOW_CHECK_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_PAIRWISE_WINDOW_CHECK_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+enum class Pair_outcome { keep_both, first_removed, second_removed };
+
+// "a is shorter than b by more than rounding": a < (1 - eps) b, for b >= 0.
+template <class FT>
+struct Distance_margin
+{
+  FT one_minus_eps;
+  explicit Distance_margin(const FT& relative_tolerance) : one_minus_eps(FT(1) - relative_tolerance) {}
+  bool shorter(const FT& a, const FT& b) const { return a < b * one_minus_eps; }
+};
+
+template <class FT>
+inline FT distance_to_source(const Window<FT>& w, const FT& x)
+{
+  const FT dx = w.px - x;
+  return CGAL::sqrt(dx * dx + w.py * w.py);
+}
+
+// The crossing-ray test above: U's boundary ray ends at K with distance fK and
+// key k.  Trims V; returns true if nothing of V is left.
+template <class FT>
+bool prune_by_boundary_ray(const FT& K, const FT& fK, const FT& k, Window<FT>& v,
+                           const Distance_margin<FT>& margin)
+{
+  if(v.k0 >= k) {
+    if(!(K > v.b0)) return false;
+    const FT dq = distance_to_source(v, K);
+    if(!margin.shorter(fK, v.sigma + dq)) return false;
+    if(!(K < v.b1)) return true;
+    v.b0 = K; v.d0 = dq; v.exact0 = false;
+  } else if(v.k1 <= k) {
+    if(!(K < v.b1)) return false;
+    const FT dq = distance_to_source(v, K);
+    if(!margin.shorter(fK, v.sigma + dq)) return false;
+    if(!(K > v.b0)) return true;
+    v.b1 = K; v.d1 = dq; v.exact1 = false;
+  }
+  return false;
+}
+
+// Trims `v` where `u` is shorter over the whole overlap [l, r]: the distance
+// of a window is convex along the edge, so `u` is at most max(u(l), u(r)) and
+// `v` at least its distance to the nearest point of [l, r].
+template <class FT>
+bool prune_by_overlap(const FT& l, const FT& r, const FT& ul, const FT& ur,
+                      const FT& vl, const FT& vr, Window<FT>& v, const Distance_margin<FT>& margin)
+{
+  const FT u_max = (std::max)(ul, ur);
+  const FT v_min = v.px <= l ? vl : (v.px >= r ? vr : v.sigma - v.py);
+  if(!margin.shorter(u_max, v_min)) return false;
+  if(!(l > v.b0) && !(r < v.b1)) return true;
+  if(!(l > v.b0)) { v.b0 = r; v.d0 = vr - v.sigma; v.exact0 = false; }
+  else if(!(r < v.b1)) { v.b1 = l; v.d1 = vl - v.sigma; v.exact1 = false; }
+  return false;
+}
+
+// Cross-checks two windows on the same halfedge that crossed the same face.
+template <class FT>
+Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Distance_margin<FT>& margin)
+{
+  if(a.exact0 && prune_by_boundary_ray(a.b0, a.distance_at_b0(), a.k0, b, margin)) return Pair_outcome::second_removed;
+  if(a.exact1 && prune_by_boundary_ray(a.b1, a.distance_at_b1(), a.k1, b, margin)) return Pair_outcome::second_removed;
+  if(b.exact0 && prune_by_boundary_ray(b.b0, b.distance_at_b0(), b.k0, a, margin)) return Pair_outcome::first_removed;
+  if(b.exact1 && prune_by_boundary_ray(b.b1, b.distance_at_b1(), b.k1, a, margin)) return Pair_outcome::first_removed;
+
+  const FT l = (std::max)(a.b0, b.b0), r = (std::min)(a.b1, b.b1);
+  if(!(l < r)) return Pair_outcome::keep_both;
+  const FT al = l == a.b0 ? a.distance_at_b0() : a.sigma + distance_to_source(a, l);
+  const FT ar = r == a.b1 ? a.distance_at_b1() : a.sigma + distance_to_source(a, r);
+  const FT bl = l == b.b0 ? b.distance_at_b0() : b.sigma + distance_to_source(b, l);
+  const FT br = r == b.b1 ? b.distance_at_b1() : b.sigma + distance_to_source(b, r);
+  if(prune_by_overlap(l, r, al, ar, bl, br, b, margin)) return Pair_outcome::second_removed;
+  if(prune_by_overlap(l, r, bl, br, al, ar, a, margin)) return Pair_outcome::first_removed;
+  return Pair_outcome::keep_both;
+}
+
+/*
+  Checking with vertices (Case 12, the ICH filter of Xin and Wang 2009), for a
+  window on an output edge from S (x = 0) to E (x = length).  A vertex whose
+  current distance is a real path length dominates the window if
+    D(S) + b1 < w(b1)         (then D(S) + x < w(x) on [b0, b1]),
+    D(E) + length - b0 < w(b0),
+  or, for the far vertex T of the input edge (every ray of the window crosses
+  the segment from T to the window's end next to the vertex the input and
+  output edges share), D(T) + |T b| < w(b) at that end b.
+*/
+template <class FT>
+bool is_dominated_by_vertices(const Window<FT>& w, const FT& length,
+                              const FT& d_start, const FT& d_end,
+                              const FT& d_far, const FT& far_x, const FT& far_y,
+                              bool far_checks_b0, const Distance_margin<FT>& margin)
+{
+  if(margin.shorter(d_start + w.b1, w.distance_at_b1())) return true;
+  if(margin.shorter(d_end + (length - w.b0), w.distance_at_b0())) return true;
+  const FT b = far_checks_b0 ? w.b0 : w.b1;
+  const FT dx = far_x - b;
+  const FT fb = far_checks_b0 ? w.distance_at_b0() : w.distance_at_b1();
+  return margin.shorter(d_far + CGAL::sqrt(dx * dx + far_y * far_y), fb);
+}
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_PAIRWISE_WINDOW_CHECK_H

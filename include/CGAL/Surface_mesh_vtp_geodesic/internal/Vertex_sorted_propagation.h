@@ -1,0 +1,427 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// Vertex-sorted triangle-oriented wavefront propagation (Qin et al. 2016,
+// Algorithm 1 and Section 5).
+//
+// The traversed area R is a set of visited faces.  Windows wait on halfedges
+// of the wavefront ("pending", directed into a face not yet visited) until a
+// vertex of that face is popped from the priority queue; popping a vertex
+// adds its unvisited faces to R and runs the geodesic update: window lists
+// directed into visited faces are propagated across them (FIFO queue W,
+// Rules 1 and 2), until they are pruned or reach the wavefront again, where
+// they merge with the lists waiting there (Rule 3 / order-free merge).
+//
+// Correctness does not depend on the order: every pruning is sound (see the
+// rule headers), every window is propagated until pruned or stopped by the
+// border, and a pseudo-source (border, saddle or non-manifold vertex) emits
+// windows again whenever its distance improves after it emitted.
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_VERTEX_SORTED_PROPAGATION_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_VERTEX_SORTED_PROPAGATION_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
+
+#include <algorithm>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+template <class FT, class Traits>
+class Vertex_sorted_propagation
+{
+  typedef internal::Window<FT> Window;
+  typedef Compact_triangle_mesh<FT> Mesh;
+
+  // Which side of its input edge a list leaves through; it fixes where the
+  // list goes in the list already waiting on the output edge.
+  enum class Side { left, right };
+
+public:
+  Vertex_sorted_propagation(const Mesh& mesh, const Traits& traits)
+    : m_mesh(mesh),
+      m_relative_length_tolerance(FT(traits.relative_window_length_tolerance())),
+      m_margin(FT(traits.relative_distance_tolerance()))
+  {}
+
+  static FT infinity() { return std::numeric_limits<FT>::infinity(); }
+
+  // Distances from the nearest of `sources` (vertex indices) to every vertex.
+  void run(const std::vector<Index>& sources, std::vector<FT>& distance, Statistics& stats)
+  {
+    const std::size_t nv = m_mesh.number_of_vertices, nh = m_mesh.source.size();
+    m_distance = &distance;
+    m_stats = &stats;
+    distance.assign(nv, infinity());
+    m_popped.assign(nv, 0);
+    m_is_source.assign(nv, 0);
+    m_emitted_sigma.assign(nv, infinity());
+    m_visited.assign(nh / 3, 0);
+    m_pending.assign(nh, Window_list());
+    m_pending_count = 0;
+    m_arena.clear();
+    m_queue = Vertex_queue();
+    m_geodesic_update.clear();
+    m_emissions.clear();
+
+    for(Index s : sources) {
+      m_is_source[s] = 1;
+      update_distance(s, FT(0));
+    }
+
+    for(;;) {
+      while(!m_queue.empty()) {
+        const std::pair<FT, Index> top = m_queue.top();
+        m_queue.pop();
+        if(m_popped[top.second] || top.first > distance[top.second]) continue;
+        pop_vertex(top.second);
+      }
+      if(m_pending_count == 0) break;
+      visit_faces_with_pending_windows();
+    }
+
+    stats.peak_live_windows = (std::max)(stats.peak_live_windows, m_arena.peak_live());
+  }
+
+  std::size_t allocated_windows() const { return m_arena.capacity(); }
+
+private:
+  // ------------------------------------------------------------------
+  // Vertices, faces, queues
+
+  void update_distance(Index v, const FT& d)
+  {
+    FT& dv = (*m_distance)[v];
+    if(!(d < dv)) return;
+    dv = d;
+    if(!m_popped[v]) m_queue.push(std::make_pair(d, v));
+    else if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
+  }
+
+  void pop_vertex(Index v)
+  {
+    m_popped[v] = 1;
+    ++m_stats->vertices_popped;
+    for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c)
+      visit_face(face_of(m_mesh.corners[c]));
+    if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
+    geodesic_update();
+  }
+
+  void visit_face(Index f)
+  {
+    if(m_visited[f]) return;
+    m_visited[f] = 1;
+    for(Index h = 3 * f; h < 3 * f + 3; ++h) {
+      if(m_pending[h].empty()) continue;
+      m_geodesic_update.push_back(std::make_pair(h, m_pending[h]));
+      m_pending[h] = Window_list();
+      --m_pending_count;
+    }
+  }
+
+  // A safety net: windows waiting in front of a face none of whose vertices
+  // was ever reached.  Visiting the face lets them go on.
+  void visit_faces_with_pending_windows()
+  {
+    for(Index h = 0; h < static_cast<Index>(m_pending.size()); ++h)
+      if(!m_pending[h].empty()) visit_face(face_of(h));
+    geodesic_update();
+  }
+
+  void geodesic_update()
+  {
+    for(;;) {
+      if(!m_emissions.empty()) {
+        const Index v = m_emissions.back();
+        m_emissions.pop_back();
+        emit_pseudo_source_windows(v);
+      } else if(!m_geodesic_update.empty()) {
+        const std::pair<Index, Window_list> e = m_geodesic_update.front();
+        m_geodesic_update.pop_front();
+        propagate_list(e.first, e.second);
+      } else {
+        break;
+      }
+    }
+  }
+
+  // ------------------------------------------------------------------
+  // Pseudo-sources
+
+  // The source or pseudo-source v sends one window over each edge opposite
+  // to it, and its distance along each incident edge.
+  void emit_pseudo_source_windows(Index v)
+  {
+    const FT sigma = (*m_distance)[v];
+    if(!(sigma < m_emitted_sigma[v])) return;
+    m_emitted_sigma[v] = sigma;
+    ++m_stats->pseudo_source_emissions;
+    for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
+      const Index hv = m_mesh.corners[c];       // v -> a
+      const Index h = next_halfedge(hv);        // a -> b, opposite to v
+      const Index hb = next_halfedge(h);        // b -> v
+      const Index a = m_mesh.source[h], b = m_mesh.source[hb];
+      update_distance(a, sigma + m_mesh.length[hv]);
+      update_distance(b, sigma + m_mesh.length[hb]);
+      const Index target = m_mesh.opposite[h];
+      const FT L = m_mesh.length[h], ay = m_mesh.apex_y[h];
+      if(target == null_index || !(ay > FT(0)) || !(L > FT(0))) continue;
+
+      Window w;
+      w.b0 = FT(0); w.b1 = L;                    // in the frame of target: b -> a
+      w.px = L - m_mesh.apex_x[h]; w.py = -ay;
+      w.d0 = m_mesh.length[hb]; w.d1 = m_mesh.length[hv];
+      w.sigma = sigma;
+      w.k0 = w.k1 = m_mesh.length[hb];          // v on the path b -> v -> a
+      w.exact0 = w.exact1 = true;
+      const FT db = (*m_distance)[b], da = (*m_distance)[a];
+      if(m_margin.shorter(db + L, w.distance_at_b1()) || m_margin.shorter(da + L, w.distance_at_b0())) { ++m_stats->pruned_vertex_check; continue; }
+      ++m_stats->windows_from_pseudo_sources;
+      m_output.clear();
+      m_output.push_back(w);
+      deliver(target, Side::left);
+    }
+  }
+
+  // ------------------------------------------------------------------
+  // Window list propagation across one face (Rules 1 and 2)
+
+  void propagate_list(Index h, Window_list list)
+  {
+    const Index hn = next_halfedge(h), hp = prev_halfedge(h);
+    const Index vc = m_mesh.source[hp];
+    const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
+
+    // Rule 1: the list's distance to C and its separating point.
+    m_visibility.clear();
+    FT best = infinity(), separating_point = FT(0);
+    for(Index i = list.head; i != null_index; i = m_arena[i].next) {
+      const Window& w = m_arena[i];
+      if(!(w.py < FT(0)) || !(L > FT(0))) { m_visibility.push_back(std::make_pair(i, false)); continue; }
+      const Apex_visibility<FT> a = apex_visibility(w, cx, cy);
+      m_visibility.push_back(std::make_pair(i, true));
+      m_apex.push_back(a);
+      if(a.distance < best) { best = a.distance; separating_point = a.sp; }
+    }
+    update_distance(vc, best);
+
+    const Index left_target = m_mesh.opposite[hp], right_target = m_mesh.opposite[hn];
+    for(int side = 0; side < 2; ++side) {
+      const bool left = side == 0;
+      const Index target = left ? left_target : right_target;
+      if(target == null_index) continue;
+      begin_output(h, left);
+      std::size_t k = 0;
+      for(const std::pair<Index, bool>& e : m_visibility) {
+        if(!e.second) continue;
+        const Window& w = m_arena[e.first];
+        const Apex_visibility<FT>& a = m_apex[k++];
+        const FT& t = a.t;
+        // Windows tied with the best one at C are not cut (see the margin).
+        const bool cut = m_margin.shorter(best, a.distance);
+        if(left) {
+          const FT end = (std::min)(w.b1, t);
+          const FT l1 = cut ? (std::min)(end, separating_point) : end;
+          if(l1 < end && end > w.b0) ++m_stats->pruned_rule_1;
+          if(l1 > w.b0) emit_part(w, w.b0, l1, l1 == t);
+        } else {
+          const FT begin = (std::max)(w.b0, t);
+          const FT r0 = cut ? (std::max)(begin, separating_point) : begin;
+          if(r0 > begin && begin < w.b1) ++m_stats->pruned_rule_1;
+          if(w.b1 > r0) emit_part(w, r0, w.b1, r0 == t);
+        }
+      }
+      deliver(target, left ? Side::left : Side::right);
+    }
+    m_apex.clear();
+    m_arena.release_list(list);
+  }
+
+  // The output frame of the left (AC, origin A) or right (CB, origin C) edge
+  // of the face of h, expressed as a rigid motion of the frame of h.
+  void begin_output(Index h, bool left)
+  {
+    const Index hn = next_halfedge(h), hp = prev_halfedge(h);
+    const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
+    const Index va = m_mesh.source[h], vb = m_mesh.source[hn], vc = m_mesh.source[hp];
+    const std::vector<FT>& D = *m_distance;
+    Output_frame& o = m_frame;
+    o.left = left;
+    if(left) {
+      o.length = m_mesh.length[hp];
+      o.ox = FT(0); o.oy = FT(0);
+      o.ux = cx / o.length; o.uy = cy / o.length;
+      o.key_offset = FT(0);
+      o.d_start = D[va]; o.d_end = D[vc]; o.d_far = D[vb];
+      to_output(L, FT(0), o.far_x, o.far_y);
+    } else {
+      o.length = m_mesh.length[hn];
+      o.ox = cx; o.oy = cy;
+      o.ux = (L - cx) / o.length; o.uy = -cy / o.length;
+      o.key_offset = m_mesh.length[hp];
+      o.d_start = D[vc]; o.d_end = D[vb]; o.d_far = D[va];
+      to_output(FT(0), FT(0), o.far_x, o.far_y);
+    }
+    o.min_length = m_relative_length_tolerance * o.length;
+    m_output.clear();
+  }
+
+  void to_output(const FT& x, const FT& y, FT& ox, FT& oy) const
+  {
+    const Output_frame& o = m_frame;
+    const FT dx = x - o.ox, dy = y - o.oy;
+    ox = dx * o.ux + dy * o.uy;
+    oy = dy * o.ux - dx * o.uy;
+  }
+
+  // Where the ray from the pseudo-source (qx, qy) through the input edge
+  // point x meets the output edge; `apex_end` is the output end at C.
+  FT output_parameter(const FT& qx, const FT& qy, const FT& x) const
+  {
+    FT ex, ey;
+    to_output(x, FT(0), ex, ey);
+    const FT den = ey - qy;
+    if(!(den > FT(0))) return m_frame.left ? m_frame.length : FT(0);
+    const FT s = qx + (ex - qx) * (-qy) / den;
+    return (std::min)((std::max)(s, FT(0)), m_frame.length);
+  }
+
+  // Propagates the rays of w entering at [x0, x1] onto the output edge, then
+  // checks the new window with vertices and against the list (Rule 2).
+  void emit_part(const Window& w, const FT& x0, const FT& x1, bool ends_at_apex)
+  {
+    const Output_frame& o = m_frame;
+    ++m_stats->windows_propagated;
+    Window n;
+    to_output(w.px, w.py, n.px, n.py);
+    n.sigma = w.sigma;
+    const FT apex_param = o.left ? o.length : FT(0);
+    const FT s0 = (!o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x0);
+    const FT s1 = (o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x1);
+    n.b0 = (std::min)(s0, s1);
+    n.b1 = (std::max)(s0, s1);
+    if(!(n.b1 - n.b0 > o.min_length)) { ++m_stats->dropped_degenerate; return; }
+    n.d0 = distance_to_source(n, n.b0);
+    n.d1 = distance_to_source(n, n.b1);
+    n.k0 = o.key_offset + x0;
+    n.k1 = o.key_offset + x1;
+    n.exact0 = n.exact1 = true;
+    if(is_dominated_by_vertices(n, o.length, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
+      ++m_stats->pruned_vertex_check;
+      return;
+    }
+    push_checked(n);
+  }
+
+  // Rule 2: compare the new window with the last one kept, and go back
+  // while the last one is removed.
+  void push_checked(Window& n)
+  {
+    while(!m_output.empty()) {
+      const Pair_outcome r = check_window_pair(m_output.back(), n, m_margin);
+      if(r == Pair_outcome::second_removed) { ++m_stats->pruned_rule_2; return; }
+      if(r == Pair_outcome::keep_both) break;
+      m_output.pop_back();
+      ++m_stats->pruned_rule_2;
+    }
+    m_output.push_back(n);
+  }
+
+  // ------------------------------------------------------------------
+  // Delivering a propagated list (Rule 3 and the order-free merge)
+
+  void deliver(Index target, Side side)
+  {
+    if(m_output.empty()) return;
+    Window_list incoming;
+    for(const Window& w : m_output) m_arena.push_back(incoming, w);
+    m_output.clear();
+
+    if(m_visited[face_of(target)]) {
+      // Inside the traversed area: move on independently.
+      m_geodesic_update.push_back(std::make_pair(target, incoming));
+      return;
+    }
+    Window_list& waiting = m_pending[target];
+    if(waiting.empty()) { waiting = incoming; ++m_pending_count; return; }
+    if(side == Side::left) { merge(incoming, waiting); waiting = incoming; }
+    else merge(waiting, incoming);
+  }
+
+  // Appends `r` to `l`, cross-checking the windows that meet at the junction
+  // and going back while one of them is removed.
+  void merge(Window_list& l, Window_list& r)
+  {
+    Index i = l.tail, j = r.head;
+    while(i != null_index && j != null_index) {
+      const Pair_outcome o = check_window_pair(m_arena[i], m_arena[j], m_margin);
+      if(o == Pair_outcome::keep_both) break;
+      ++m_stats->pruned_rule_3;
+      if(o == Pair_outcome::second_removed) {
+        const Index n = m_arena[j].next;
+        m_arena.unlink(r, j); m_arena.release(j); j = n;
+      } else {
+        const Index p = m_arena[i].prev;
+        m_arena.unlink(l, i); m_arena.release(i); i = p;
+      }
+    }
+    m_arena.splice_back(l, r);
+  }
+
+  struct Output_frame
+  {
+    bool left;
+    FT length, min_length;
+    FT ox, oy, ux, uy;          // origin and x axis of the output frame in the input frame
+    FT key_offset;              // position of the input edge on the boundary path
+    FT d_start, d_end, d_far;   // distances at the output edge's ends and the far input vertex
+    FT far_x, far_y;            // the far input vertex in the output frame
+  };
+
+  typedef std::priority_queue<std::pair<FT, Index>, std::vector<std::pair<FT, Index> >,
+                              std::greater<std::pair<FT, Index> > > Vertex_queue;
+
+  const Mesh& m_mesh;
+  const FT m_relative_length_tolerance;
+  const Distance_margin<FT> m_margin;
+  std::vector<FT>* m_distance = nullptr;
+  Statistics* m_stats = nullptr;
+
+  std::vector<unsigned char> m_popped, m_is_source, m_visited;
+  std::vector<FT> m_emitted_sigma;
+  std::vector<Window_list> m_pending;
+  std::size_t m_pending_count = 0;
+  Window_arena<FT> m_arena;
+  Vertex_queue m_queue;   // ties broken by vertex index: equal distances never collide
+  std::deque<std::pair<Index, Window_list> > m_geodesic_update;
+  std::vector<Index> m_emissions;
+
+  // Scratch buffers, kept to avoid allocations in the hot loop.
+  std::vector<std::pair<Index, bool> > m_visibility;
+  std::vector<Apex_visibility<FT> > m_apex;
+  std::vector<Window> m_output;
+  Output_frame m_frame;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_VERTEX_SORTED_PROPAGATION_H
