@@ -1,0 +1,17 @@
+# The command-line tool, the benchmark and the manual's examples.
+
+# Default mesh of the tool: CGAL's elephant, shipped in data/.
+set(SMVG_DEFAULT_MESH "${CMAKE_CURRENT_SOURCE_DIR}/data/elephant.off")
+
+foreach(program vtp_geodesic_distances vtp_benchmark)
+  add_executable(${program} ${program}.cpp)
+  target_link_libraries(${program} PRIVATE CGAL::Surface_mesh_vtp_geodesic)
+  target_compile_definitions(${program} PRIVATE SMVG_DEFAULT_MESH="${SMVG_DEFAULT_MESH}")
+endforeach()
+target_link_libraries(vtp_benchmark PRIVATE CGAL::Eigen3_support)
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/vtp_single_source.cpp")
+  add_executable(vtp_single_source vtp_single_source.cpp)
+  target_link_libraries(vtp_single_source PRIVATE CGAL::Surface_mesh_vtp_geodesic)
+  target_compile_definitions(vtp_single_source PRIVATE SMVG_DEFAULT_MESH="${SMVG_DEFAULT_MESH}")
+endif()
