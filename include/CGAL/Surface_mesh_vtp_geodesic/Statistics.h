@@ -18,6 +18,9 @@ struct Statistics
 {
   /// windows propagated: one window across one triangle onto one opposite edge counts once
   std::size_t windows_propagated = 0;
+  /// of these, propagations inside the area traversed before the current vertex was popped
+  /// (the paper's "secondary propagations"; about 4 % there)
+  std::size_t secondary_propagations = 0;
   /// windows created at sources and pseudo-sources
   std::size_t windows_from_pseudo_sources = 0;
   /// window parts removed by Rule 1 (one angle two sides) before propagation

@@ -98,21 +98,82 @@ bool prune_by_overlap(const FT& l, const FT& r, const FT& ul, const FT& ur,
   return false;
 }
 
+// The distance of w at x: its cached ends, or a square root.
+template <class FT>
+FT distance_at(const Window<FT>& w, const FT& x)
+{
+  if(x == w.b0) return w.distance_at_b0();
+  if(x == w.b1) return w.distance_at_b1();
+  return w.sigma + distance_to_source(w, x);
+}
+
+// Two windows whose key ranges do not overlap: every key of `f` is at most
+// every key of `g` (check_key_ordered_pair below).  Then the ray of g ending at any K of g's interval is
+// crossed by the rays of f ending after K, and the ray of f ending at any K
+// of f's interval by the rays of g ending before K: the test points can be
+// the other window's ends (Cases 1-6 of Fig. 3 compare there too).
+// Trims f to the rays ending before K if g is shorter at K (g covers K).
+template <class FT>
+bool cut_after(Window<FT>& f, const Window<FT>& g, const FT& K, const Distance_margin<FT>& margin)
+{
+  if(!(K < f.b1)) return false;
+  const FT dq = distance_to_source(f, K);
+  if(!margin.shorter(distance_at(g, K), f.sigma + dq)) return false;
+  if(!(K > f.b0)) return true;
+  f.b1 = K; f.d1 = dq; f.exact1 = false;
+  return false;
+}
+
+// Trims g to the rays ending after K if f is shorter at K (f covers K).
+template <class FT>
+bool cut_before(Window<FT>& g, const Window<FT>& f, const FT& K, const Distance_margin<FT>& margin)
+{
+  if(!(K > g.b0)) return false;
+  const FT dq = distance_to_source(g, K);
+  if(!margin.shorter(distance_at(f, K), g.sigma + dq)) return false;
+  if(!(K < g.b1)) return true;
+  g.b0 = K; g.d0 = dq; g.exact0 = false;
+  return false;
+}
+
+template <class FT>
+Pair_outcome check_key_ordered_pair(Window<FT>& f, Window<FT>& g, const Distance_margin<FT>& margin)
+{
+  const FT fb1 = f.b1;
+  if(cut_after(f, g, (std::min)((std::max)(g.b0, f.b0), g.b1), margin)) return Pair_outcome::first_removed;
+  if(f.b1 == fb1 && cut_after(f, g, g.b1, margin)) return Pair_outcome::first_removed;
+  const FT gb0 = g.b0;
+  if(cut_before(g, f, (std::max)((std::min)(f.b1, g.b1), f.b0), margin)) return Pair_outcome::second_removed;
+  if(g.b0 == gb0 && cut_before(g, f, f.b0, margin)) return Pair_outcome::second_removed;
+  return Pair_outcome::keep_both;
+}
+
+inline Pair_outcome swapped(Pair_outcome o)
+{
+  return o == Pair_outcome::first_removed ? Pair_outcome::second_removed
+       : o == Pair_outcome::second_removed ? Pair_outcome::first_removed : o;
+}
+
 // Cross-checks two windows on the same halfedge that crossed the same face.
 template <class FT>
 Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Distance_margin<FT>& margin)
 {
-  if(a.exact0 && prune_by_boundary_ray(a.b0, a.distance_at_b0(), a.k0, b, margin)) return Pair_outcome::second_removed;
-  if(a.exact1 && prune_by_boundary_ray(a.b1, a.distance_at_b1(), a.k1, b, margin)) return Pair_outcome::second_removed;
-  if(b.exact0 && prune_by_boundary_ray(b.b0, b.distance_at_b0(), b.k0, a, margin)) return Pair_outcome::first_removed;
-  if(b.exact1 && prune_by_boundary_ray(b.b1, b.distance_at_b1(), b.k1, a, margin)) return Pair_outcome::first_removed;
+  Pair_outcome o = Pair_outcome::keep_both;
+  if(a.k1 <= b.k0) o = check_key_ordered_pair(a, b, margin);
+  else if(b.k1 <= a.k0) o = swapped(check_key_ordered_pair(b, a, margin));
+  else {
+    // Overlapping key ranges: only the boundary rays have known keys.
+    if(a.exact0 && prune_by_boundary_ray(a.b0, a.distance_at_b0(), a.k0, b, margin)) return Pair_outcome::second_removed;
+    if(a.exact1 && prune_by_boundary_ray(a.b1, a.distance_at_b1(), a.k1, b, margin)) return Pair_outcome::second_removed;
+    if(b.exact0 && prune_by_boundary_ray(b.b0, b.distance_at_b0(), b.k0, a, margin)) return Pair_outcome::first_removed;
+    if(b.exact1 && prune_by_boundary_ray(b.b1, b.distance_at_b1(), b.k1, a, margin)) return Pair_outcome::first_removed;
+  }
+  if(o != Pair_outcome::keep_both) return o;
 
   const FT l = (std::max)(a.b0, b.b0), r = (std::min)(a.b1, b.b1);
   if(!(l < r)) return Pair_outcome::keep_both;
-  const FT al = l == a.b0 ? a.distance_at_b0() : a.sigma + distance_to_source(a, l);
-  const FT ar = r == a.b1 ? a.distance_at_b1() : a.sigma + distance_to_source(a, r);
-  const FT bl = l == b.b0 ? b.distance_at_b0() : b.sigma + distance_to_source(b, l);
-  const FT br = r == b.b1 ? b.distance_at_b1() : b.sigma + distance_to_source(b, r);
+  const FT al = distance_at(a, l), ar = distance_at(a, r);
+  const FT bl = distance_at(b, l), br = distance_at(b, r);
   if(prune_by_overlap(l, r, al, ar, bl, br, b, margin)) return Pair_outcome::second_removed;
   if(prune_by_overlap(l, r, bl, br, al, ar, a, margin)) return Pair_outcome::first_removed;
   return Pair_outcome::keep_both;

@@ -71,6 +71,8 @@ public:
     m_is_source.assign(nv, 0);
     m_emitted_sigma.assign(nv, infinity());
     m_visited.assign(nh / 3, 0);
+    m_visit_epoch.assign(nh / 3, 0);
+    m_epoch = 0;
     m_pending.assign(nh, Window_list());
     m_pending_count = 0;
     m_arena.clear();
@@ -115,6 +117,7 @@ private:
   void pop_vertex(Index v)
   {
     m_popped[v] = 1;
+    ++m_epoch;
     ++m_stats->vertices_popped;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c)
       visit_face(face_of(m_mesh.corners[c]));
@@ -126,6 +129,7 @@ private:
   {
     if(m_visited[f]) return;
     m_visited[f] = 1;
+    m_visit_epoch[f] = m_epoch;
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
       if(m_pending[h].empty()) continue;
       m_geodesic_update.push_back(std::make_pair(h, m_pending[h]));
@@ -206,6 +210,7 @@ private:
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const Index vc = m_mesh.source[hp];
     const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
+    m_secondary = m_visit_epoch[face_of(h)] != m_epoch;
 
     // Rule 1: the list's distance to C and its separating point.
     m_visibility.clear();
@@ -307,6 +312,7 @@ private:
   {
     const Output_frame& o = m_frame;
     ++m_stats->windows_propagated;
+    if(m_secondary) ++m_stats->secondary_propagations;
     Window n;
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
@@ -403,6 +409,9 @@ private:
   Statistics* m_stats = nullptr;
 
   std::vector<unsigned char> m_popped, m_is_source, m_visited;
+  std::vector<std::size_t> m_visit_epoch;   // the pop that added each face to the traversed area
+  std::size_t m_epoch = 0;
+  bool m_secondary = false;                 // propagating inside R rather than the new faces
   std::vector<FT> m_emitted_sigma;
   std::vector<Window_list> m_pending;
   std::size_t m_pending_count = 0;

@@ -1,0 +1,113 @@
+/*!
+\ingroup PkgSurfaceMeshVtpGeodesicConcepts
+
+\cgalConcept
+
+The concept `SurfaceMeshVtpGeodesicTraits_3` describes the types, constructions
+and tolerances required by the traits parameter of `CGAL::Surface_mesh_vtp_geodesic`.
+
+The propagation reads the geometry of the mesh exactly once: when the class is
+constructed it lays out every face in the frames of its three edges with
+`Compute_triangle_layout_2`. It stores the layouts as `FT`, and everything
+after that is arithmetic on `FT` and `CGAL::sqrt()`. It compares path lengths
+with the relative margin `relative_distance_tolerance()`. The traits class is
+held by value.
+
+\cgalRefines{CopyConstructible}
+
+It must also be default constructible if no traits object is passed to the constructor.
+
+\cgalHasModel `CGAL::Surface_mesh_vtp_geodesic_traits<K, PruningRules>`
+*/
+class SurfaceMeshVtpGeodesicTraits_3
+{
+public:
+
+/// \name Types
+/// @{
+
+  /// The number type. It must be a floating-point type: `CGAL::sqrt()`,
+  /// `CGAL::to_double()` and `std::numeric_limits<FT>::infinity()` must be
+  /// defined for it (`double` in both recommended kernels).
+  typedef unspecified_type FT;
+
+  /// The 3D point type. It must be the value type of the vertex point map.
+  typedef unspecified_type Point_3;
+
+  /// The pruning rule set tag. The only one currently provided is
+  /// `CGAL::Surface_mesh_vtp_geodesics_3::Vtp_pruning`.
+  typedef unspecified_type Pruning_rules;
+
+  /// The planar layout of a triangle \f$ ABC \f$ in the frame of its edge \f$ AB \f$:
+  /// a struct with public members `FT length`, `FT apex_x` and `FT apex_y`, such that
+  /// \f$ A = (0,0) \f$, \f$ B = (\mathrm{length}, 0) \f$ and \f$ C = (\mathrm{apex\_x}, \mathrm{apex\_y}) \f$,
+  /// with `apex_y >= 0`. The default model uses
+  /// `CGAL::Surface_mesh_vtp_geodesics_3::Triangle_layout_2<FT>`.
+  typedef unspecified_type Triangle_layout_2;
+
+/// @}
+
+/// \name Constructions
+/// @{
+
+  /// Function object type that provides
+  /// `Triangle_layout_2 operator()(const Point_3& a, const Point_3& b, const Point_3& c) const`,
+  /// which returns the layout of the triangle `abc` in the frame of the edge `ab`.
+  /// If `a` and `b` coincide, the returned `length` is `0`, `apex_x` is `0` and
+  /// `apex_y` is the distance from `a` to `c`.
+  ///
+  /// The default model, `CGAL::Surface_mesh_vtp_geodesics_3::Compute_triangle_layout_2<K>`,
+  /// computes `apex_x` and `apex_y` from the dot and the cross product of the edge
+  /// vectors, which stays accurate for needle triangles. It uses the following
+  /// kernel functors:
+  /// - `Kernel::Construct_vector_3`
+  /// - `Kernel::Compute_scalar_product_3`
+  /// - `Kernel::Construct_cross_product_vector_3`
+  /// - `Kernel::Compute_squared_length_3`
+  typedef unspecified_type Compute_triangle_layout_2;
+
+/// @}
+
+/// \name Tolerances
+/// Every tolerance is relative, so that scaling the mesh scales the distances exactly.
+/// The propagation reads them once, when it is constructed. The default model
+/// provides them as `static` member functions.
+/// @{
+
+  /// A propagated window shorter than this fraction of the length of its edge
+  /// is dropped. The distance error of dropping it is of the order of the square of its width.
+  /// Default model: `1e-12`.
+  double relative_window_length_tolerance() const;
+
+  /// Every pruning comparison `a < b` is evaluated as `a < b * (1 - relative_distance_tolerance())`.
+  /// A near-tie therefore never discards a window.
+  /// Default model: `1e-11`.
+  double relative_distance_tolerance() const;
+
+  /// The relative angle excess above \f$ 2\pi \f$ beyond which an interior vertex is
+  /// a saddle vertex and hence a pseudo-source.
+  /// Default model: `1e-10`.
+  double relative_saddle_angle_tolerance() const;
+
+/// @}
+
+/// \name Predicates
+/// @{
+
+  /// Returns `true` if an interior vertex whose incident face angles sum to
+  /// `angle_sum` (in radians) is a saddle vertex. The default model returns
+  /// `angle_sum > 2 * pi * (1 + relative_saddle_angle_tolerance())`.
+  bool is_saddle_angle_sum(double angle_sum) const;
+
+/// @}
+
+/// \name Operations
+/// For each of the above function object types `Func_obj_type`, a function
+/// named `func_obj_type_object()` must exist.
+/// @{
+
+  /// Returns the layout functor.
+  Compute_triangle_layout_2 compute_triangle_layout_2_object() const;
+
+/// @}
+};
