@@ -5,6 +5,8 @@
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_STATISTICS_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_STATISTICS_H
 
+#include <CGAL/disable_warnings.h>
+
 #include <cstddef>
 
 namespace CGAL {
@@ -47,5 +49,7 @@ struct Statistics
 
 } // namespace Surface_mesh_vtp_geodesics_3
 } // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
 
 #endif // CGAL_SURFACE_MESH_VTP_GEODESIC_STATISTICS_H

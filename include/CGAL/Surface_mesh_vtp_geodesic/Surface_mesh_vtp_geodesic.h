@@ -45,7 +45,7 @@ namespace CGAL {
   source reaches (another connected component, an isolated vertex) has
   distance `+infinity`.
 
-  \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+  \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
           whose faces are triangles
   \tparam Traits a model of `SurfaceMeshVtpGeodesicTraits_3`; defaults to
           `Surface_mesh_vtp_geodesic_traits<K>` where `K` is the kernel of
@@ -70,6 +70,12 @@ public:
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   typedef Surface_mesh_vtp_geodesics_3::Statistics Statistics;
   /// @}
+
+  static_assert(std::is_floating_point<FT>::value,
+                "Surface_mesh_vtp_geodesic: the traits' FT must be a floating-point type "
+                "(use Epick or Simple_cartesian<double>)");
+  static_assert(std::is_same<typename Geom_traits::Pruning_rules, Surface_mesh_vtp_geodesics_3::Vtp_pruning>::value,
+                "Surface_mesh_vtp_geodesic: unknown pruning rule set");
 
   /// \name Constructors
   /// @{

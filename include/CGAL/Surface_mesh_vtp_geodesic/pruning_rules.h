@@ -5,6 +5,8 @@
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
 
+#include <CGAL/disable_warnings.h>
+
 namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 
@@ -18,5 +20,7 @@ struct Vtp_pruning {};
 
 } // namespace Surface_mesh_vtp_geodesics_3
 } // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
 
 #endif // CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H

@@ -217,7 +217,12 @@ private:
     FT best = infinity(), separating_point = FT(0);
     for(Index i = list.head; i != null_index; i = m_arena[i].next) {
       const Window& w = m_arena[i];
-      if(!(w.py < FT(0)) || !(L > FT(0))) { m_visibility.push_back(std::make_pair(i, false)); continue; }
+      if(!(w.py < FT(0)) || !(L > FT(0))) {
+        // A pencil lying along its edge or on a zero-length edge: no ray enters the face.
+        ++m_stats->dropped_degenerate;
+        m_visibility.push_back(std::make_pair(i, false));
+        continue;
+      }
       const Apex_visibility<FT> a = apex_visibility(w, cx, cy);
       m_visibility.push_back(std::make_pair(i, true));
       m_apex.push_back(a);
