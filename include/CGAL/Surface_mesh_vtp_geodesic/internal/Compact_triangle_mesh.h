@@ -122,7 +122,9 @@ private:
   }
 
   // Shortest paths can bend only at border, saddle (angle sum above 2 pi)
-  // and non-manifold vertices: those become pseudo-sources.
+  // and non-manifold vertices: those become pseudo-sources.  So do the
+  // vertices of zero-area faces: no window crosses such a face, and a path
+  // along it is a polyline through its vertices.
   template <class Traits>
   void classify_vertices(const Traits& traits)
   {
@@ -132,9 +134,11 @@ private:
       const Index b = corner_begin[v], e = corner_begin[v + 1];
       if(b == e) continue;
       double angle_sum = 0;
-      bool border = false;
+      bool border = false, degenerate = false;
       for(Index c = b; c < e; ++c) {
         const Index h = corners[c];
+        const Index f0 = 3 * face_of(h);
+        if(!(apex_y[f0] > FT(0)) || !(apex_y[f0 + 1] > FT(0)) || !(apex_y[f0 + 2] > FT(0))) degenerate = true;
         angle_sum += std::atan2(CGAL::to_double(apex_y[h]), CGAL::to_double(apex_x[h]));
         if(opposite[h] == null_index || opposite[prev_halfedge(h)] == null_index) border = true;
       }
@@ -151,7 +155,7 @@ private:
         for(Index c = b; c < e; ++c) seen[corners[c]] = 0;
       }
       const bool non_manifold = !border && visited != e - b;
-      is_pseudo_source[v] = border || non_manifold || traits.is_saddle_angle_sum(angle_sum);
+      is_pseudo_source[v] = border || non_manifold || degenerate || traits.is_saddle_angle_sum(angle_sum);
     }
   }
 };

@@ -51,6 +51,9 @@ class Vertex_sorted_propagation
   // list goes in the list already waiting on the output edge.
   enum class Side { left, right };
 
+  // How the windows of a list enter the face being crossed.
+  enum class Pencil { none, rays, along_line };
+
 public:
   Vertex_sorted_propagation(const Mesh& mesh, const Traits& traits)
     : m_mesh(mesh),
@@ -184,7 +187,7 @@ private:
       update_distance(b, sigma + m_mesh.length[hb]);
       const Index target = m_mesh.opposite[h];
       const FT L = m_mesh.length[h], ay = m_mesh.apex_y[h];
-      if(target == null_index || !(ay > FT(0)) || !(L > FT(0))) continue;
+      if(target == null_index || !(L > FT(0))) continue;
 
       Window w;
       w.b0 = FT(0); w.b1 = L;                    // in the frame of target: b -> a
@@ -218,13 +221,26 @@ private:
     for(Index i = list.head; i != null_index; i = m_arena[i].next) {
       const Window& w = m_arena[i];
       if(!(w.py < FT(0)) || !(L > FT(0))) {
-        // A pencil lying along its edge or on a zero-length edge: no ray enters the face.
-        ++m_stats->dropped_degenerate;
-        m_visibility.push_back(std::make_pair(i, false));
+        // A pencil lying along its edge (a source on the edge's line, as
+        // next to zero-area faces) sends no ray into the face, but still
+        // reaches C through a point of its interval; across a zero-area
+        // face, whose edges share one line, it moves on along that line.
+        const bool along_zero_area_face = L > FT(0) && !(cy > FT(0)) && !(w.py < FT(0));
+        if(!along_zero_area_face) ++m_stats->dropped_degenerate;
+        m_visibility.push_back(std::make_pair(i, along_zero_area_face ? Pencil::along_line : Pencil::none));
+        if(L > FT(0)) {
+          const FT candidates[] = { w.b0, w.b1, (std::min)((std::max)(w.px, w.b0), w.b1),
+                                    (std::min)((std::max)(cx, w.b0), w.b1) };
+          for(const FT& x : candidates) {
+            const FT dx = cx - x;
+            const FT d = distance_at(w, x) + CGAL::sqrt(dx * dx + cy * cy);
+            if(d < best) { best = d; separating_point = x; }
+          }
+        }
         continue;
       }
       const Apex_visibility<FT> a = apex_visibility(w, cx, cy);
-      m_visibility.push_back(std::make_pair(i, true));
+      m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
       if(a.distance < best) { best = a.distance; separating_point = a.sp; }
     }
@@ -237,9 +253,17 @@ private:
       if(target == null_index) continue;
       begin_output(h, left);
       std::size_t k = 0;
-      for(const std::pair<Index, bool>& e : m_visibility) {
-        if(!e.second) continue;
+      for(const std::pair<Index, Pencil>& e : m_visibility) {
+        if(e.second == Pencil::none) continue;
         const Window& w = m_arena[e.first];
+        if(e.second == Pencil::along_line) {
+          // The output edge is the segment [0, cx] (left) or [cx, L] (right) of the line.
+          const FT lo = left ? (std::min)(FT(0), cx) : (std::min)(cx, L);
+          const FT hi = left ? (std::max)(FT(0), cx) : (std::max)(cx, L);
+          const FT x0 = (std::max)(w.b0, lo), x1 = (std::min)(w.b1, hi);
+          if(x1 > x0) emit_part(w, x0, x1, false, true);
+          continue;
+        }
         const Apex_visibility<FT>& a = m_apex[k++];
         const FT& t = a.t;
         // Windows tied with the best one at C are not cut (see the margin).
@@ -313,7 +337,7 @@ private:
 
   // Propagates the rays of w entering at [x0, x1] onto the output edge, then
   // checks the new window with vertices and against the list (Rule 2).
-  void emit_part(const Window& w, const FT& x0, const FT& x1, bool ends_at_apex)
+  void emit_part(const Window& w, const FT& x0, const FT& x1, bool ends_at_apex, bool along_line = false)
   {
     const Output_frame& o = m_frame;
     ++m_stats->windows_propagated;
@@ -322,8 +346,17 @@ private:
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
     const FT apex_param = o.left ? o.length : FT(0);
-    const FT s0 = (!o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x0);
-    const FT s1 = (o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x1);
+    FT s0, s1;
+    if(along_line) {
+      FT y;
+      to_output(x0, FT(0), s0, y);
+      to_output(x1, FT(0), s1, y);
+      s0 = (std::min)((std::max)(s0, FT(0)), o.length);
+      s1 = (std::min)((std::max)(s1, FT(0)), o.length);
+    } else {
+      s0 = (!o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x0);
+      s1 = (o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x1);
+    }
     n.b0 = (std::min)(s0, s1);
     n.b1 = (std::max)(s0, s1);
     if(!(n.b1 - n.b0 > o.min_length)) { ++m_stats->dropped_degenerate; return; }
@@ -426,7 +459,7 @@ private:
   std::vector<Index> m_emissions;
 
   // Scratch buffers, kept to avoid allocations in the hot loop.
-  std::vector<std::pair<Index, bool> > m_visibility;
+  std::vector<std::pair<Index, Pencil> > m_visibility;
   std::vector<Apex_visibility<FT> > m_apex;
   std::vector<Window> m_output;
   Output_frame m_frame;
