@@ -1,0 +1,47 @@
+# GoogleTest suite of Surface_mesh_vtp_geodesic.
+#   ctest -L unit       fast tests (SMSP comparison, analytic/metamorphic, CLI)
+#   ctest -L extended   the whole CGAL data set against SMSP (slow)
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(SMVG_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Surface_mesh_shortest_path, the oracle, is slow to compile: built once.
+add_library(smvg_test_oracle STATIC smsp_oracle.cpp)
+target_include_directories(smvg_test_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(smvg_test_oracle PUBLIC CGAL::Surface_mesh_vtp_geodesic GTest::gtest)
+target_compile_definitions(smvg_test_oracle PUBLIC
+  SMVG_CGAL_MESHES_DIR="${SMVG_CGAL_MESHES_DIR}"
+  SMVG_TEST_DATA_DIR="${SMVG_TEST_DATA_DIR}")
+
+function(smvg_add_gtest name label)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE smvg_test_oracle CGAL::Surface_mesh_vtp_geodesic GTest::gtest_main)
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+smvg_add_gtest(test_against_smsp unit)
+smvg_add_gtest(test_analytic_metamorphic unit)
+smvg_add_gtest(test_extended_sweep extended)
+
+# The command-line tool: bad input must give one line on stderr, a non-zero
+# exit and no output file; a good run one distance per vertex.
+if(TARGET vtp_geodesic_distances)
+  foreach(case missing_file non_triangle non_manifold source_out_of_range source_negative
+                 good_run good_run_stdout good_run_cgal_mesh)
+    add_test(NAME cli_${case}
+      COMMAND ${CMAKE_COMMAND}
+        -DTOOL=$<TARGET_FILE:vtp_geodesic_distances>
+        -DCASE=${case}
+        -DDATA_DIR=${SMVG_TEST_DATA_DIR}
+        -DMESHES_DIR=${SMVG_CGAL_MESHES_DIR}
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_${case}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+    set_tests_properties(cli_${case} PROPERTIES LABELS unit)
+  endforeach()
+else()
+  message(STATUS "vtp_geodesic_distances not defined: the command-line tests are skipped")
+endif()

@@ -1,0 +1,320 @@
+// Shared helpers of the Surface_mesh_vtp_geodesic tests: mesh loading, the
+// Surface_mesh_shortest_path oracle, an edge-graph Dijkstra upper bound, the
+// bounding-box diagonal and a distance comparison that reports the worst
+// vertices.
+
+#ifndef SMVG_TEST_VTP_TEST_MESHES_H
+#define SMVG_TEST_VTP_TEST_MESHES_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <memory>
+#include <queue>
+#include <random>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#ifndef SMVG_CGAL_MESHES_DIR
+#error "SMVG_CGAL_MESHES_DIR must be defined by the build"
+#endif
+
+namespace vtp_test {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+typedef K::Vector_3 Vector_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef Mesh::Vertex_index vertex_descriptor;
+
+inline const double inf = std::numeric_limits<double>::infinity();
+
+inline std::string cgal_mesh_path(const std::string& name)
+{
+  return std::string(SMVG_CGAL_MESHES_DIR) + "/" + name;
+}
+
+enum class Load_status { ok, unreadable, empty, not_triangle, not_polygon_mesh };
+
+inline const char* to_string(Load_status s)
+{
+  switch(s) {
+    case Load_status::ok: return "ok";
+    case Load_status::unreadable: return "unreadable";
+    case Load_status::empty: return "empty";
+    case Load_status::not_triangle: return "has non-triangle faces";
+    case Load_status::not_polygon_mesh: return "soup is not a polygon mesh";
+  }
+  return "?";
+}
+
+/// Reads `path` as a polygon soup and converts it with
+/// `polygon_soup_to_polygon_mesh` (which never welds duplicate points).
+/// Meshes with a non-triangle face are refused (`not_triangle`).  A soup that
+/// is not a valid polygon mesh (non-manifold edge, inconsistent orientation)
+/// is refused as well unless `allow_orient`, in which case it first goes
+/// through `orient_polygon_soup` (which may duplicate points).
+template <class PolygonMesh>
+Load_status load_triangle_mesh(const std::string& path, PolygonMesh& pm, bool allow_orient = false)
+{
+  std::vector<Point_3> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons)) return Load_status::unreadable;
+  if(points.empty() || polygons.empty()) return Load_status::empty;
+  for(const auto& p : polygons)
+    if(p.size() != 3) return Load_status::not_triangle;
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons)) {
+    if(!allow_orient) return Load_status::not_polygon_mesh;
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons);
+    if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+      return Load_status::not_polygon_mesh;
+  }
+  clear(pm);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, pm);
+  return Load_status::ok;
+}
+
+/// Loads a mesh of CGAL's data set once per process (the meshes are shared
+/// between the tests of a binary).  Returns nullptr if it cannot be used;
+/// `status` tells why.
+inline std::shared_ptr<const Mesh> cached_cgal_mesh(const std::string& name, Load_status* status = nullptr,
+                                                    bool allow_orient = true)
+{
+  static std::map<std::string, std::pair<Load_status, std::shared_ptr<const Mesh> > > cache;
+  auto it = cache.find(name);
+  if(it == cache.end()) {
+    auto m = std::make_shared<Mesh>();
+    const Load_status s = load_triangle_mesh(cgal_mesh_path(name), *m, allow_orient);
+    it = cache.emplace(name, std::make_pair(s, s == Load_status::ok ? std::shared_ptr<const Mesh>(m)
+                                                                     : std::shared_ptr<const Mesh>())).first;
+  }
+  if(status) *status = it->second.first;
+  return it->second.second;
+}
+
+/// Length of the diagonal of the bounding box of all vertex points.
+template <class PolygonMesh>
+double bbox_diagonal(const PolygonMesh& pm)
+{
+  CGAL::Bbox_3 b;
+  for(auto v : vertices(pm)) b += get(CGAL::vertex_point, pm, v).bbox();
+  const double dx = b.xmax() - b.xmin(), dy = b.ymax() - b.ymin(), dz = b.zmax() - b.zmin();
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+/// `true` if no face is incident to `v`.
+template <class PolygonMesh>
+bool is_isolated_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm)
+{
+  const auto h = halfedge(v, pm);
+  if(h == boost::graph_traits<PolygonMesh>::null_halfedge()) return true;
+  for(auto hh : CGAL::halfedges_around_target(h, pm))
+    if(!is_border(hh, pm)) return false;
+  return true;
+}
+
+/// The vertex with index 0 if it is not isolated, else the first non-isolated one.
+inline vertex_descriptor first_non_isolated_vertex(const Mesh& m)
+{
+  for(vertex_descriptor v : vertices(m))
+    if(!is_isolated_vertex(v, m)) return v;
+  return Mesh::null_vertex();
+}
+
+/// `count` distinct pseudo-random non-isolated vertices (fixed seed), none equal to `exclude`.
+inline std::vector<vertex_descriptor> pseudo_random_vertices(const Mesh& m, std::size_t count,
+                                                             vertex_descriptor exclude, unsigned seed)
+{
+  std::vector<vertex_descriptor> candidates;
+  for(vertex_descriptor v : vertices(m))
+    if(v != exclude && !is_isolated_vertex(v, m)) candidates.push_back(v);
+  std::mt19937 rng(seed);
+  std::vector<vertex_descriptor> out;
+  while(out.size() < count && !candidates.empty()) {
+    std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
+    const std::size_t i = pick(rng);
+    out.push_back(candidates[i]);
+    candidates.erase(candidates.begin() + i);
+  }
+  return out;
+}
+
+/// Distances of the package, indexed by vertex position in `vertices(pm)`.
+template <class PolygonMesh, class VertexRange>
+std::vector<double> vtp_distances(const PolygonMesh& pm, const VertexRange& sources)
+{
+  CGAL::Surface_mesh_vtp_geodesic<PolygonMesh> geodesic(pm);
+  geodesic.add_sources(sources);
+  geodesic.propagate();
+  std::vector<double> d;
+  d.reserve(num_vertices(pm));
+  for(auto v : vertices(pm)) d.push_back(CGAL::to_double(geodesic.distance(v)));
+  return d;
+}
+
+inline std::vector<double> vtp_distances(const Mesh& m, vertex_descriptor s)
+{
+  return vtp_distances(m, std::vector<vertex_descriptor>(1, s));
+}
+
+/// The oracle: CGAL's Surface_mesh_shortest_path from one source vertex of a
+/// Surface_mesh.  Unreachable and isolated vertices get +infinity.  Defined in
+/// smsp_oracle.cpp (a translation unit of its own: SMSP is slow to compile).
+std::vector<double> smsp_distances(const Mesh& m, vertex_descriptor source);
+
+/// Dijkstra along the edges: an upper bound of the geodesic distance.
+template <class PolygonMesh>
+std::vector<double> dijkstra_distances(const PolygonMesh& pm,
+                                       const std::vector<std::size_t>& sources)
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> vs(vertices(pm).begin(),
+                                                                                vertices(pm).end());
+  std::map<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, std::size_t> index;
+  for(std::size_t i = 0; i < vs.size(); ++i) index[vs[i]] = i;
+  std::vector<std::vector<std::pair<std::size_t, double> > > adj(vs.size());
+  for(auto e : edges(pm)) {
+    const auto h = halfedge(e, pm);
+    const std::size_t a = index[source(h, pm)], b = index[target(h, pm)];
+    const double l = std::sqrt(CGAL::to_double(
+      CGAL::squared_distance(get(CGAL::vertex_point, pm, vs[a]), get(CGAL::vertex_point, pm, vs[b]))));
+    adj[a].emplace_back(b, l);
+    adj[b].emplace_back(a, l);
+  }
+  std::vector<double> d(vs.size(), inf);
+  typedef std::pair<double, std::size_t> Item;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item> > q;
+  for(std::size_t s : sources) { d[s] = 0; q.emplace(0., s); }
+  while(!q.empty()) {
+    const Item it = q.top();
+    q.pop();
+    if(it.first > d[it.second]) continue;
+    for(const auto& n : adj[it.second])
+      if(it.first + n.second < d[n.first]) {
+        d[n.first] = it.first + n.second;
+        q.emplace(d[n.first], n.first);
+      }
+  }
+  return d;
+}
+
+/// Compares `d` to `ref` vertex by vertex: |d - ref| <= tol, infinity must
+/// match infinity.  On failure reports how many vertices differ and the worst
+/// ones with their values.
+inline ::testing::AssertionResult distances_match(const std::vector<double>& d, const std::vector<double>& ref,
+                                                  double tol, const char* ref_name = "reference")
+{
+  if(d.size() != ref.size())
+    return ::testing::AssertionFailure() << "size " << d.size() << " vs " << ref.size();
+  std::vector<std::pair<double, std::size_t> > bad;
+  for(std::size_t i = 0; i < d.size(); ++i) {
+    const bool ok = (std::isinf(ref[i]) || std::isinf(d[i])) ? (d[i] == ref[i])
+                                                             : (std::abs(d[i] - ref[i]) <= tol);
+    if(!ok || std::isnan(d[i]))
+      bad.emplace_back(std::isinf(ref[i]) || std::isinf(d[i]) || std::isnan(d[i]) ? inf
+                                                                                  : std::abs(d[i] - ref[i]), i);
+  }
+  if(bad.empty()) return ::testing::AssertionSuccess();
+  std::sort(bad.begin(), bad.end(), std::greater<>());
+  ::testing::AssertionResult r = ::testing::AssertionFailure();
+  r << bad.size() << " of " << d.size() << " vertices differ from " << ref_name << " by more than " << tol
+    << "; worst:";
+  for(std::size_t k = 0; k < std::min<std::size_t>(8, bad.size()); ++k) {
+    const std::size_t i = bad[k].second;
+    r << "\n  vertex " << i << ": got " << std::setprecision(17) << d[i] << ", " << ref_name << " " << ref[i]
+      << " (diff " << bad[k].first << ")";
+  }
+  return r;
+}
+
+/// Checks, for one source set, the invariants of a geodesic distance:
+/// Euclidean distance - tol <= d <= Dijkstra + tol at every vertex, d = 0 at
+/// the sources, and the 1-Lipschitz property along every edge.
+template <class PolygonMesh>
+::testing::AssertionResult check_geodesic_invariants(const PolygonMesh& pm, const std::vector<std::size_t>& sources,
+                                                     const std::vector<double>& d, double tol)
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> vs(vertices(pm).begin(),
+                                                                                vertices(pm).end());
+  const std::vector<double> dij = dijkstra_distances(pm, sources);
+  std::ostringstream err;
+  err << std::setprecision(17);
+  std::size_t failures = 0;
+  auto report = [&](const std::string& what) {
+    if(++failures <= 8) err << "\n  " << what;
+  };
+  for(std::size_t s : sources)
+    if(d[s] != 0) report("source " + std::to_string(s) + " has distance " + std::to_string(d[s]));
+  for(std::size_t i = 0; i < vs.size(); ++i) {
+    if(std::isnan(d[i])) { report("vertex " + std::to_string(i) + " is NaN"); continue; }
+    if(std::isinf(dij[i]) != std::isinf(d[i])) {
+      std::ostringstream o;
+      o << "vertex " << i << ": reachability differs (got " << d[i] << ", Dijkstra " << dij[i] << ")";
+      report(o.str());
+      continue;
+    }
+    if(std::isinf(d[i])) continue;
+    double euclid = inf;
+    for(std::size_t s : sources)
+      euclid = std::min(euclid, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                  get(CGAL::vertex_point, pm, vs[s]), get(CGAL::vertex_point, pm, vs[i])))));
+    if(d[i] < euclid - tol) {
+      std::ostringstream o;
+      o << "vertex " << i << ": " << d[i] << " < Euclidean " << euclid;
+      report(o.str());
+    }
+    if(d[i] > dij[i] + tol) {
+      std::ostringstream o;
+      o << "vertex " << i << ": " << d[i] << " > Dijkstra " << dij[i];
+      report(o.str());
+    }
+  }
+  std::map<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, std::size_t> index;
+  for(std::size_t i = 0; i < vs.size(); ++i) index[vs[i]] = i;
+  for(auto e : edges(pm)) {
+    const auto h = halfedge(e, pm);
+    const std::size_t a = index[source(h, pm)], b = index[target(h, pm)];
+    if(std::isinf(d[a]) || std::isinf(d[b])) {
+      if(d[a] != d[b]) report("edge " + std::to_string(a) + "-" + std::to_string(b) + " joins finite and infinite");
+      continue;
+    }
+    const double l = std::sqrt(CGAL::to_double(
+      CGAL::squared_distance(get(CGAL::vertex_point, pm, vs[a]), get(CGAL::vertex_point, pm, vs[b]))));
+    if(std::abs(d[a] - d[b]) > l + tol) {
+      std::ostringstream o;
+      o << "edge " << a << "-" << b << ": |" << d[a] << " - " << d[b] << "| > length " << l;
+      report(o.str());
+    }
+  }
+  if(failures == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << failures << " invariant violations:" << err.str();
+}
+
+/// Replaces characters that gtest does not accept in parameter names.
+inline std::string sanitize_test_name(const std::string& s)
+{
+  std::string out;
+  for(char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return out;
+}
+
+} // namespace vtp_test
+
+#endif // SMVG_TEST_VTP_TEST_MESHES_H

@@ -1,0 +1,158 @@
+// Exact geodesic distances of Surface_mesh_vtp_geodesic against CGAL's
+// Surface_mesh_shortest_path on meshes of CGAL's data set, and the geodesic
+// invariants (Euclidean lower bound, Dijkstra upper bound, 1-Lipschitz along
+// edges) on the meshes where SMSP itself is known to be wrong.
+//
+// Known oracle defects (not compared against SMSP here): from vertex 0,
+// SMSP returns distances that are too long on oblong.off (3 vertices, about
+// 2.6e-4 relative) and on blade.off (15 vertices, about 5e-8 relative).
+// Those two meshes are checked with the invariants and with d <= SMSP + tol.
+
+#include "vtp_test_meshes.h"
+
+#include <iostream>
+
+using namespace vtp_test;
+
+namespace {
+
+const double relative_tolerance = 1e-12;   // times the bounding-box diagonal
+const unsigned source_seed = 20160724u;    // fixed: the sources are reproducible
+
+// Source slot 0 is vertex 0 (or the first non-isolated vertex), slots 1 and 2
+// are pseudo-random non-isolated vertices.
+vertex_descriptor source_of_slot(const Mesh& m, int slot)
+{
+  const vertex_descriptor v0 = first_non_isolated_vertex(m);
+  if(slot == 0) return v0;
+  const std::vector<vertex_descriptor> r = pseudo_random_vertices(m, 2, v0, source_seed);
+  return r.at(slot - 1);
+}
+
+struct Case
+{
+  std::string mesh;
+  int slot;
+};
+
+// Readable parameter in gtest's messages (instead of a byte dump).
+void PrintTo(const Case& c, std::ostream* os)
+{
+  *os << c.mesh << (c.slot == 0 ? " from vertex 0" : " from pseudo-random source #" + std::to_string(c.slot));
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info)
+{
+  return sanitize_test_name(info.param.mesh) + (info.param.slot == 0 ? "_v0" : "_rand" + std::to_string(info.param.slot));
+}
+
+std::vector<Case> cases_of(const std::vector<std::string>& meshes)
+{
+  std::vector<Case> cases;
+  for(const std::string& m : meshes)
+    for(int slot = 0; slot < 3; ++slot) cases.push_back(Case{m, slot});
+  return cases;
+}
+
+std::shared_ptr<const Mesh> load_or_fail(const std::string& name)
+{
+  Load_status status;
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh(name, &status);
+  EXPECT_TRUE(m) << name << ": " << to_string(status);
+  return m;
+}
+
+// ---------------------------------------------------------------------------
+// Comparison with SMSP
+
+class Against_smsp : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Against_smsp, distances_match_to_1e12_of_the_diagonal)
+{
+  const Case& c = GetParam();
+  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
+  ASSERT_TRUE(m);
+  const vertex_descriptor s = source_of_slot(*m, c.slot);
+  ASSERT_NE(s, Mesh::null_vertex());
+  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
+  RecordProperty("source_vertex", std::to_string(std::size_t(s)));
+  const double tol = relative_tolerance * bbox_diagonal(*m);
+
+  const std::vector<double> ref = smsp_distances(*m, s);
+  const std::vector<double> d = vtp_distances(*m, s);
+  EXPECT_EQ(d[std::size_t(s)], 0.);
+  EXPECT_TRUE(distances_match(d, ref, tol, "SMSP"));
+}
+
+// Boundaries, several components, the three symmetric meshes, degenerate
+// faces, touching boundary loops (polygon_mesh.off, whose soup goes through
+// orient_polygon_soup, which splits the 3 pinched vertices), duplicate points
+// (boeing.off), an isolated vertex (cube-ouvert.off) and a 44K-vertex mesh.
+INSTANTIATE_TEST_SUITE_P(Cgal_data, Against_smsp,
+  ::testing::ValuesIn(cases_of({
+    "geosphere.off", "larger_sphere.off", "cube-meshed.off", "sphere.off",
+    "cow.off", "degtri_sliding.off", "polygon_mesh.off", "plane.off",
+    "knot2.off", "bones.off", "b9_mesh.off", "blobby_3cc.off",
+    "elephant.off", "elephant-with-holes.off", "boeing.off", "mech-holes-shark.off",
+    "cheese.off", "handle.off", "mushroom.off", "cube-ouvert.off",
+    "tetrahedron.off", "open_cube.off", "cylinder.off", "refined_elephant.off"})),
+  case_name);
+
+// ---------------------------------------------------------------------------
+// Invariants, including the two meshes where SMSP is wrong
+
+class Invariants : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Invariants, euclidean_dijkstra_and_lipschitz_bounds)
+{
+  const Case& c = GetParam();
+  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
+  ASSERT_TRUE(m);
+  const vertex_descriptor s = source_of_slot(*m, c.slot);
+  ASSERT_NE(s, Mesh::null_vertex());
+  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
+  const double tol = relative_tolerance * bbox_diagonal(*m);
+  const std::vector<double> d = vtp_distances(*m, s);
+  EXPECT_TRUE(check_geodesic_invariants(*m, std::vector<std::size_t>(1, std::size_t(s)), d, tol));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal_data, Invariants,
+  ::testing::ValuesIn(cases_of({"oblong.off", "blade.off", "cow.off", "knot2.off",
+                                "elephant-with-holes.off", "b9_mesh.off", "cube-meshed.off",
+                                "degtri_sliding.off"})),
+  case_name);
+
+// On oblong.off and blade.off SMSP's distances are too long at a few vertices
+// (a known defect of SMSP); ours must never be longer than SMSP's.
+class Not_longer_than_smsp : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Not_longer_than_smsp, distances_at_most_smsp)
+{
+  const Case& c = GetParam();
+  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
+  ASSERT_TRUE(m);
+  const vertex_descriptor s = source_of_slot(*m, c.slot);
+  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
+  const double tol = relative_tolerance * bbox_diagonal(*m);
+  const std::vector<double> ref = smsp_distances(*m, s);
+  const std::vector<double> d = vtp_distances(*m, s);
+  std::size_t smsp_longer = 0;
+  double worst = 0;
+  for(std::size_t i = 0; i < d.size(); ++i) {
+    ASSERT_EQ(std::isinf(d[i]), std::isinf(ref[i])) << "vertex " << i;
+    if(std::isinf(d[i])) continue;
+    EXPECT_LE(d[i], ref[i] + tol) << "vertex " << i;
+    if(ref[i] - d[i] > tol) {
+      ++smsp_longer;
+      worst = std::max(worst, (ref[i] - d[i]) / ref[i]);
+    }
+  }
+  std::cout << "[ info     ] " << c.mesh << " source " << std::size_t(s) << ": SMSP longer than VTP by more than "
+            << tol << " at " << smsp_longer << " vertices (worst " << worst << " relative)" << std::endl;
+  RecordProperty("smsp_longer_vertices", std::to_string(smsp_longer));
+}
+
+INSTANTIATE_TEST_SUITE_P(Smsp_defects, Not_longer_than_smsp,
+  ::testing::ValuesIn(cases_of({"oblong.off", "blade.off"})), case_name);
+
+} // namespace
