@@ -3,17 +3,15 @@
 // kernels, several sources, reuse of the object), plus the API contract:
 // infinity for unreachable vertices, exceptions.
 
-// The Polyhedron_3 headers come before the package's: the package calls
-// CGAL::source(h, tm) and CGAL::opposite(h, tm) qualified, so the overloads
-// for Polyhedron_3 must be declared before its templates are defined (with
-// the other order, the Polyhedron_3 instantiation does not compile).
+// The package's headers come first on purpose: its graph functions must be
+// found for Polyhedron_3 whatever the include order (a regression once).
+#include "vtp_test_meshes.h"
+
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
-
-#include "vtp_test_meshes.h"
 
 #include <stdexcept>
 

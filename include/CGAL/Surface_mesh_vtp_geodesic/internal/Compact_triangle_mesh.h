@@ -40,8 +40,8 @@ struct Compact_triangle_mesh
   std::size_t number_of_faces = 0;
 
   // Per halfedge.
-  std::vector<Index> source;     // vertex at the start of the halfedge
-  std::vector<Index> opposite;   // null_index on the border
+  std::vector<Index> origin;     // vertex at the start of the halfedge
+  std::vector<Index> opposite_halfedge;   // null_index on the border
   std::vector<FT> length;        // |AB|, identical on both sides of an edge
   std::vector<FT> apex_x;        // opposite vertex C in the frame of AB:
   std::vector<FT> apex_y;        // A = (0,0), B = (length,0), apex_y >= 0
@@ -51,7 +51,7 @@ struct Compact_triangle_mesh
   std::vector<Index> corners;
   std::vector<unsigned char> is_pseudo_source;   // border, saddle or non-manifold
 
-  Index apex(Index h) const { return source[prev_halfedge(h)]; }
+  Index apex(Index h) const { return origin[prev_halfedge(h)]; }
 
   template <class TriangleMesh, class VertexIndexMap, class VertexPointMap, class Traits>
   void build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, const Traits& traits)
@@ -63,8 +63,8 @@ struct Compact_triangle_mesh
     number_of_vertices = num_vertices(tm);
     number_of_faces = num_faces(tm);
     const std::size_t nh = 3 * number_of_faces;
-    source.assign(nh, null_index);
-    opposite.assign(nh, null_index);
+    origin.assign(nh, null_index);
+    opposite_halfedge.assign(nh, null_index);
     length.assign(nh, FT(0));
     apex_x.assign(nh, FT(0));
     apex_y.assign(nh, FT(0));
@@ -82,7 +82,7 @@ struct Compact_triangle_mesh
         if(k == 3)
           throw std::invalid_argument("Surface_mesh_vtp_geodesic: the mesh has a face that is not a triangle");
         put(hid, h, 3 * f + k);
-        source[3 * f + k] = static_cast<Index>(get(vim, CGAL::source(h, tm)));
+        origin[3 * f + k] = static_cast<Index>(get(vim, source(h, tm)));
         ++k;
       }
       if(k != 3)
@@ -96,10 +96,10 @@ struct Compact_triangle_mesh
       halfedge_descriptor h = first_halfedge[fi];
       for(int k = 0; k < 3; ++k, h = next(h, tm)) {
         const Index ih = 3 * fi + k;
-        halfedge_descriptor o = CGAL::opposite(h, tm);
-        if(!is_border(o, tm)) opposite[ih] = get(hid, o);
+        halfedge_descriptor o = opposite(h, tm);
+        if(!is_border(o, tm)) opposite_halfedge[ih] = get(hid, o);
         typename Traits::Triangle_layout_2 l =
-          layout(get(vpm, CGAL::source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
+          layout(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
         length[ih] = l.length;
         apex_x[ih] = l.apex_x;
         apex_y[ih] = l.apex_y;
@@ -114,11 +114,11 @@ private:
   void build_vertex_corners()
   {
     corner_begin.assign(number_of_vertices + 1, 0);
-    for(Index v : source) ++corner_begin[v + 1];
+    for(Index v : origin) ++corner_begin[v + 1];
     for(std::size_t v = 0; v < number_of_vertices; ++v) corner_begin[v + 1] += corner_begin[v];
-    corners.assign(source.size(), null_index);
+    corners.assign(origin.size(), null_index);
     std::vector<Index> fill(corner_begin.begin(), corner_begin.end() - 1);
-    for(Index h = 0; h < static_cast<Index>(source.size()); ++h) corners[fill[source[h]]++] = h;
+    for(Index h = 0; h < static_cast<Index>(origin.size()); ++h) corners[fill[origin[h]]++] = h;
   }
 
   // Shortest paths can bend only at border, saddle (angle sum above 2 pi)
@@ -129,7 +129,7 @@ private:
   void classify_vertices(const Traits& traits)
   {
     is_pseudo_source.assign(number_of_vertices, 0);
-    std::vector<unsigned char> seen(source.size(), 0);
+    std::vector<unsigned char> seen(origin.size(), 0);
     for(std::size_t v = 0; v < number_of_vertices; ++v) {
       const Index b = corner_begin[v], e = corner_begin[v + 1];
       if(b == e) continue;
@@ -140,7 +140,7 @@ private:
         const Index f0 = 3 * face_of(h);
         if(!(apex_y[f0] > FT(0)) || !(apex_y[f0 + 1] > FT(0)) || !(apex_y[f0 + 2] > FT(0))) degenerate = true;
         angle_sum += std::atan2(CGAL::to_double(apex_y[h]), CGAL::to_double(apex_x[h]));
-        if(opposite[h] == null_index || opposite[prev_halfedge(h)] == null_index) border = true;
+        if(opposite_halfedge[h] == null_index || opposite_halfedge[prev_halfedge(h)] == null_index) border = true;
       }
       // A manifold interior vertex has a single fan: walking across the
       // incoming halfedges from one corner visits every corner.
@@ -150,7 +150,7 @@ private:
         do {
           seen[h] = 1;
           ++visited;
-          h = opposite[prev_halfedge(h)];
+          h = opposite_halfedge[prev_halfedge(h)];
         } while(h != null_index && !seen[h]);
         for(Index c = b; c < e; ++c) seen[corners[c]] = 0;
       }

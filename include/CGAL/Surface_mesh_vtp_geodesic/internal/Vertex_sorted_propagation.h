@@ -66,7 +66,7 @@ public:
   // Distances from the nearest of `sources` (vertex indices) to every vertex.
   void run(const std::vector<Index>& sources, std::vector<FT>& distance, Statistics& stats)
   {
-    const std::size_t nv = m_mesh.number_of_vertices, nh = m_mesh.source.size();
+    const std::size_t nv = m_mesh.number_of_vertices, nh = m_mesh.origin.size();
     m_distance = &distance;
     m_stats = &stats;
     distance.assign(nv, infinity());
@@ -182,10 +182,10 @@ private:
       const Index hv = m_mesh.corners[c];       // v -> a
       const Index h = next_halfedge(hv);        // a -> b, opposite to v
       const Index hb = next_halfedge(h);        // b -> v
-      const Index a = m_mesh.source[h], b = m_mesh.source[hb];
+      const Index a = m_mesh.origin[h], b = m_mesh.origin[hb];
       update_distance(a, sigma + m_mesh.length[hv]);
       update_distance(b, sigma + m_mesh.length[hb]);
-      const Index target = m_mesh.opposite[h];
+      const Index target = m_mesh.opposite_halfedge[h];
       const FT L = m_mesh.length[h], ay = m_mesh.apex_y[h];
       if(target == null_index || !(L > FT(0))) continue;
 
@@ -211,7 +211,7 @@ private:
   void propagate_list(Index h, Window_list list)
   {
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
-    const Index vc = m_mesh.source[hp];
+    const Index vc = m_mesh.origin[hp];
     const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
     m_secondary = m_visit_epoch[face_of(h)] != m_epoch;
 
@@ -246,7 +246,7 @@ private:
     }
     update_distance(vc, best);
 
-    const Index left_target = m_mesh.opposite[hp], right_target = m_mesh.opposite[hn];
+    const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
       const bool left = side == 0;
       const Index target = left ? left_target : right_target;
@@ -292,7 +292,7 @@ private:
   {
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
-    const Index va = m_mesh.source[h], vb = m_mesh.source[hn], vc = m_mesh.source[hp];
+    const Index va = m_mesh.origin[h], vb = m_mesh.origin[hn], vc = m_mesh.origin[hp];
     const std::vector<FT>& D = *m_distance;
     Output_frame& o = m_frame;
     o.left = left;
