@@ -82,16 +82,37 @@ bool prune_by_boundary_ray(const FT& K, const FT& fK, const FT& k, Window<FT>& v
   return false;
 }
 
-// Trims `v` where `u` is shorter over the whole overlap [l, r]: the distance
-// of a window is convex along the edge, so `u` is at most max(u(l), u(r)) and
-// `v` at least its distance to the nearest point of [l, r].
+// Near-tied overlapping windows (two unfoldings of one source) need a fine
+// bound; each level halves the intervals.  Measured on bunny00.off: depth 3
+// gives 5.4M propagations, 8 gives 2.3M, 14 gives 2.0M at four times the cost.
+const int overlap_bisection_depth = 8;
+
+// `u` is shorter than `v` on all of [l, r], given their values at l and r:
+// the distance of a window is convex along the edge, so `u` is at most
+// max(u(l), u(r)) and `v` at least its value at the point of [l, r] nearest
+// to its source.  Where that bound is too coarse but both ends agree, the
+// interval is halved (a few levels: pruning less is always safe).
+template <class FT>
+bool dominates_on(const Window<FT>& u, const Window<FT>& v, const FT& l, const FT& r,
+                  const FT& ul, const FT& ur, const FT& vl, const FT& vr,
+                  const Distance_margin<FT>& margin, int depth)
+{
+  const FT v_min = v.px <= l ? vl : (v.px >= r ? vr : v.sigma - v.py);
+  if(margin.shorter((std::max)(ul, ur), v_min)) return true;
+  if(depth == 0 || !margin.shorter(ul, vl) || !margin.shorter(ur, vr)) return false;
+  const FT m = (l + r) / 2;
+  const FT um = u.sigma + distance_to_source(u, m), vm = v.sigma + distance_to_source(v, m);
+  return dominates_on(u, v, l, m, ul, um, vl, vm, margin, depth - 1) &&
+         dominates_on(u, v, m, r, um, ur, vm, vr, margin, depth - 1);
+}
+
+// Trims `v` where `u` is shorter over the whole overlap [l, r] of the two.
 template <class FT>
 bool prune_by_overlap(const FT& l, const FT& r, const FT& ul, const FT& ur,
-                      const FT& vl, const FT& vr, Window<FT>& v, const Distance_margin<FT>& margin)
+                      const FT& vl, const FT& vr, const Window<FT>& u, Window<FT>& v,
+                      const Distance_margin<FT>& margin)
 {
-  const FT u_max = (std::max)(ul, ur);
-  const FT v_min = v.px <= l ? vl : (v.px >= r ? vr : v.sigma - v.py);
-  if(!margin.shorter(u_max, v_min)) return false;
+  if(!dominates_on(u, v, l, r, ul, ur, vl, vr, margin, overlap_bisection_depth)) return false;
   if(!(l > v.b0) && !(r < v.b1)) return true;
   if(!(l > v.b0)) { v.b0 = r; v.d0 = vr - v.sigma; v.exact0 = false; }
   else if(!(r < v.b1)) { v.b1 = l; v.d1 = vl - v.sigma; v.exact1 = false; }
@@ -136,9 +157,42 @@ bool cut_before(Window<FT>& g, const Window<FT>& f, const FT& K, const Distance_
   return false;
 }
 
+// Where the ray of `a` ending at output point x crosses the ray of `b`
+// ending at y, as the fraction of the way from b's source to y.
+template <class FT>
+FT crossing_fraction(const Window<FT>& a, const FT& x, const Window<FT>& b, const FT& y)
+{
+  const FT dx = y - b.px, dy = -b.py;          // b's ray direction
+  const FT ex = x - a.px, ey = -a.py;          // a's ray direction
+  const FT den = dx * ey - dy * ex;
+  if(den == FT(0)) return FT(1);
+  return ((a.px - b.px) * ey - (a.py - b.py) * ex) / den;
+}
+
+// Case 3/6 of Fig. 3: the two pencils have swapped sides (every ray of one
+// crosses every ray of the other).  The rays of `v` cross the ray of `u`
+// ending at x along a segment ending at the farther of the crossings of
+// v's two boundary rays; if u is shorter there, it is shorter on the whole
+// segment (Prop. A.1 (a)) and v is redundant.
+template <class FT>
+bool dominates_swapped(const Window<FT>& u, const FT& x, const FT& ux_distance,
+                       const Window<FT>& v, const Distance_margin<FT>& margin)
+{
+  const FT s = (std::min)(FT(1), (std::max)(crossing_fraction(v, v.b0, u, x), crossing_fraction(v, v.b1, u, x)));
+  if(!(s > FT(0))) return false;
+  const FT kx = u.px + s * (x - u.px), ky = u.py - s * u.py;
+  const FT dx = kx - v.px, dy = ky - v.py;
+  return margin.shorter(u.sigma + s * (ux_distance - u.sigma), v.sigma + CGAL::sqrt(dx * dx + dy * dy));
+}
+
 template <class FT>
 Pair_outcome check_key_ordered_pair(Window<FT>& f, Window<FT>& g, const Distance_margin<FT>& margin)
 {
+  if(!(g.b1 > f.b0)) {
+    if(dominates_swapped(f, f.b0, f.distance_at_b0(), g, margin)) return Pair_outcome::second_removed;
+    if(dominates_swapped(g, g.b1, g.distance_at_b1(), f, margin)) return Pair_outcome::first_removed;
+    return Pair_outcome::keep_both;
+  }
   const FT fb1 = f.b1;
   if(cut_after(f, g, (std::min)((std::max)(g.b0, f.b0), g.b1), margin)) return Pair_outcome::first_removed;
   if(f.b1 == fb1 && cut_after(f, g, g.b1, margin)) return Pair_outcome::first_removed;
@@ -174,8 +228,8 @@ Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Distance_marg
   if(!(l < r)) return Pair_outcome::keep_both;
   const FT al = distance_at(a, l), ar = distance_at(a, r);
   const FT bl = distance_at(b, l), br = distance_at(b, r);
-  if(prune_by_overlap(l, r, al, ar, bl, br, b, margin)) return Pair_outcome::second_removed;
-  if(prune_by_overlap(l, r, bl, br, al, ar, a, margin)) return Pair_outcome::first_removed;
+  if(prune_by_overlap(l, r, al, ar, bl, br, a, b, margin)) return Pair_outcome::second_removed;
+  if(prune_by_overlap(l, r, bl, br, al, ar, b, a, margin)) return Pair_outcome::first_removed;
   return Pair_outcome::keep_both;
 }
 
