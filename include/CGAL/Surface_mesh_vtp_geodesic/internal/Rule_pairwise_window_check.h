@@ -83,23 +83,31 @@ bool prune_by_boundary_ray(const FT& K, const FT& fK, const FT& k, Window<FT>& v
 }
 
 // Near-tied overlapping windows (two unfoldings of one source) need a fine
-// bound; each level halves the intervals.  Measured on bunny00.off: depth 3
-// gives 5.4M propagations, 8 gives 2.3M, 14 gives 2.0M at four times the cost.
-const int overlap_bisection_depth = 8;
+// bound.  Measured on bunny00.off: without halving 3.2M propagations, with
+// up to 4 levels 2.3M.
+const int overlap_bisection_depth = 4;
 
-// `u` is shorter than `v` on all of [l, r], given their values at l and r:
-// the distance of a window is convex along the edge, so `u` is at most
-// max(u(l), u(r)) and `v` at least its value at the point of [l, r] nearest
-// to its source.  Where that bound is too coarse but both ends agree, the
-// interval is halved (a few levels: pruning less is always safe).
+// `u` is shorter than `v` on all of [l, r], given their values at l and r.
+// The distance of a window is convex along the edge, so `u` lies below its
+// chord and `v` above its tangents at l and r: it suffices that the chord be
+// below the tangents at the ends and where the tangents meet.  Where that
+// bound is too coarse but both ends agree, the interval is halved (a few
+// levels: pruning less is always safe).
 template <class FT>
 bool dominates_on(const Window<FT>& u, const Window<FT>& v, const FT& l, const FT& r,
                   const FT& ul, const FT& ur, const FT& vl, const FT& vr,
                   const Distance_margin<FT>& margin, int depth)
 {
-  const FT v_min = v.px <= l ? vl : (v.px >= r ? vr : v.sigma - v.py);
-  if(margin.shorter((std::max)(ul, ur), v_min)) return true;
-  if(depth == 0 || !margin.shorter(ul, vl) || !margin.shorter(ur, vr)) return false;
+  if(!margin.shorter(ul, vl) || !margin.shorter(ur, vr)) return false;
+  const FT dl = vl - v.sigma, dr = vr - v.sigma;
+  if(!(dl > FT(0)) || !(dr > FT(0))) return false;
+  const FT sl = (l - v.px) / dl, sr = (r - v.px) / dr;   // slopes of v at l and r
+  if(!(sr > sl)) return true;                            // v is linear on [l, r]
+  const FT x = (vl - vr - sl * l + sr * r) / (sr - sl);  // where the tangents meet
+  if(!(x > l) || !(x < r)) return true;
+  const FT chord = ul + (ur - ul) * ((x - l) / (r - l));
+  if(margin.shorter(chord, vl + sl * (x - l))) return true;
+  if(depth == 0) return false;
   const FT m = (l + r) / 2;
   const FT um = u.sigma + distance_to_source(u, m), vm = v.sigma + distance_to_source(v, m);
   return dominates_on(u, v, l, m, ul, um, vl, vm, margin, depth - 1) &&
