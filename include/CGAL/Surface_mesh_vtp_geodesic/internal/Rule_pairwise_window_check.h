@@ -83,8 +83,8 @@ bool prune_by_boundary_ray(const FT& K, const FT& fK, const FT& k, Window<FT>& v
 }
 
 // Near-tied overlapping windows (two unfoldings of one source) need a fine
-// bound.  Measured on bunny00.off: without halving 3.2M propagations, with
-// up to 4 levels 2.3M.
+// bound.  Measured on bunny00.off: 2.03M propagations without halving,
+// 1.99M with up to 4 levels, at fewer instructions in all.
 const int overlap_bisection_depth = 4;
 
 // `u` is shorter than `v` on all of [l, r], given their values at l and r.

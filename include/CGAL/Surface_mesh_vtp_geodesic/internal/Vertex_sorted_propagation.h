@@ -64,9 +64,9 @@ public:
   static FT infinity() { return std::numeric_limits<FT>::infinity(); }
 
   // Rule 2 checks a new window against the last kept one (the paper) and
-  // against this many before it.  Measured on bunny00.off: 0 gives 6.9M
-  // propagations, 4 gives 2.3M, more saves little and costs time.
-  static const std::size_t pairwise_reach = 4;
+  // against this many before it.  Measured on bunny00.off: 0 gives 2.9M
+  // propagations, 2 gives 2.0M; more saves little and costs time.
+  static const std::size_t pairwise_reach = 2;
 
   // Distances from the nearest of `sources` (vertex indices) to every vertex.
   void run(const std::vector<Index>& sources, std::vector<FT>& distance, Statistics& stats)
