@@ -234,11 +234,15 @@ Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Distance_marg
 
   const FT l = (std::max)(a.b0, b.b0), r = (std::min)(a.b1, b.b1);
   if(!(l < r)) return Pair_outcome::keep_both;
-  const FT al = distance_at(a, l), ar = distance_at(a, r);
-  const FT bl = distance_at(b, l), br = distance_at(b, r);
-  if(prune_by_overlap(l, r, al, ar, bl, br, a, b, margin)) return Pair_outcome::second_removed;
-  if(prune_by_overlap(l, r, bl, br, al, ar, b, a, margin)) return Pair_outcome::first_removed;
-  return Pair_outcome::keep_both;
+  // Only a window shorter at both ends of the overlap can dominate it.
+  const FT al = distance_at(a, l), bl = distance_at(b, l);
+  const bool a_shorter = margin.shorter(al, bl);
+  if(!a_shorter && !margin.shorter(bl, al)) return Pair_outcome::keep_both;
+  const FT ar = distance_at(a, r), br = distance_at(b, r);
+  if(a_shorter) return prune_by_overlap(l, r, al, ar, bl, br, a, b, margin) ? Pair_outcome::second_removed
+                                                                            : Pair_outcome::keep_both;
+  return prune_by_overlap(l, r, bl, br, al, ar, b, a, margin) ? Pair_outcome::first_removed
+                                                              : Pair_outcome::keep_both;
 }
 
 /*
@@ -262,7 +266,9 @@ bool is_dominated_by_vertices(const Window<FT>& w, const FT& length,
   const FT b = far_checks_b0 ? w.b0 : w.b1;
   const FT dx = far_x - b;
   const FT fb = far_checks_b0 ? w.distance_at_b0() : w.distance_at_b1();
-  return margin.shorter(d_far + CGAL::sqrt(dx * dx + far_y * far_y), fb);
+  // d_far + |T b| < (1 - eps) fb, without the square root.
+  const FT slack = fb * margin.one_minus_eps - d_far;
+  return slack > FT(0) && dx * dx + far_y * far_y < slack * slack;
 }
 
 } // namespace internal
