@@ -3,8 +3,7 @@
 // Author(s) : The Surface_mesh_vtp_geodesic developers
 //
 // Rule 2 and Rule 3 of Qin et al. 2016: pairwise pruning of two windows that
-// crossed the same triangle onto the same edge (Fig. 3, Cases 1-6), and the
-// checking with vertices (Case 12).
+// crossed the same triangle onto the same edge (Fig. 3, Cases 1-6).
 //
 // Every test below is an instance of Proposition A.1 (a)/(e): let R be a
 // boundary ray of window U, from its entry point on the triangle boundary to
@@ -33,6 +32,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 #include <CGAL/number_utils.h>
 
@@ -43,15 +43,6 @@ namespace Surface_mesh_vtp_geodesics_3 {
 namespace internal {
 
 enum class Pair_outcome { keep_both, first_removed, second_removed };
-
-// "a is shorter than b by more than rounding": a < (1 - eps) b, for b >= 0.
-template <class FT>
-struct Distance_margin
-{
-  FT one_minus_eps;
-  explicit Distance_margin(const FT& relative_tolerance) : one_minus_eps(FT(1) - relative_tolerance) {}
-  bool shorter(const FT& a, const FT& b) const { return a < b * one_minus_eps; }
-};
 
 template <class FT>
 inline FT distance_to_source(const Window<FT>& w, const FT& x)
@@ -243,32 +234,6 @@ Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Distance_marg
                                                                             : Pair_outcome::keep_both;
   return prune_by_overlap(l, r, bl, br, al, ar, b, a, margin) ? Pair_outcome::first_removed
                                                               : Pair_outcome::keep_both;
-}
-
-/*
-  Checking with vertices (Case 12, the ICH filter of Xin and Wang 2009), for a
-  window on an output edge from S (x = 0) to E (x = length).  A vertex whose
-  current distance is a real path length dominates the window if
-    D(S) + b1 < w(b1)         (then D(S) + x < w(x) on [b0, b1]),
-    D(E) + length - b0 < w(b0),
-  or, for the far vertex T of the input edge (every ray of the window crosses
-  the segment from T to the window's end next to the vertex the input and
-  output edges share), D(T) + |T b| < w(b) at that end b.
-*/
-template <class FT>
-bool is_dominated_by_vertices(const Window<FT>& w, const FT& length,
-                              const FT& d_start, const FT& d_end,
-                              const FT& d_far, const FT& far_x, const FT& far_y,
-                              bool far_checks_b0, const Distance_margin<FT>& margin)
-{
-  if(margin.shorter(d_start + w.b1, w.distance_at_b1())) return true;
-  if(margin.shorter(d_end + (length - w.b0), w.distance_at_b0())) return true;
-  const FT b = far_checks_b0 ? w.b0 : w.b1;
-  const FT dx = far_x - b;
-  const FT fb = far_checks_b0 ? w.distance_at_b0() : w.distance_at_b1();
-  // d_far + |T b| < (1 - eps) fb, without the square root.
-  const FT slack = fb * margin.one_minus_eps - d_far;
-  return slack > FT(0) && dx * dx + far_y * far_y < slack * slack;
 }
 
 } // namespace internal

@@ -25,6 +25,8 @@
 
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
@@ -107,8 +109,6 @@ public:
     stats.peak_live_windows = (std::max)(stats.peak_live_windows, m_arena.peak_live());
   }
 
-  std::size_t allocated_windows() const { return m_arena.capacity(); }
-
 private:
   // ------------------------------------------------------------------
   // Vertices, faces, queues
@@ -152,6 +152,7 @@ private:
   {
     for(Index h = 0; h < static_cast<Index>(m_pending.size()); ++h)
       if(!m_pending[h].empty()) visit_face(face_of(h));
+    m_pending_count = 0;   // all moved on: the outer loop always progresses
     geodesic_update();
   }
 

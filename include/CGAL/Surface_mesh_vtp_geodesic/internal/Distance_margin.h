@@ -1,0 +1,33 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// Every pruning decision compares two path lengths and needs a strict win:
+// a rounding-level win at an exact tie could discard a window whose
+// replacement (a path bent at a crossing point) no window carries.
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_DISTANCE_MARGIN_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_DISTANCE_MARGIN_H
+
+#include <CGAL/disable_warnings.h>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+// "a is shorter than b by more than rounding": a < (1 - eps) b, for b >= 0.
+template <class FT>
+struct Distance_margin
+{
+  FT one_minus_eps;
+  explicit Distance_margin(const FT& relative_tolerance) : one_minus_eps(FT(1) - relative_tolerance) {}
+  bool shorter(const FT& a, const FT& b) const { return a < b * one_minus_eps; }
+};
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_DISTANCE_MARGIN_H
