@@ -12,7 +12,6 @@
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
-#include <CGAL/number_utils.h>
 
 namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
