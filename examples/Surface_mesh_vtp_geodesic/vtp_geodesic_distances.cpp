@@ -6,7 +6,8 @@
 // Reads OFF, OBJ, PLY or STL; with no MESH it runs on a default mesh of
 // CGAL's data set.  Writes one distance per line in input vertex order
 // (%.17g, "inf" for unreachable vertices) to FILE or standard output.
-// --stats prints one JSON object of counters on standard output.
+// --stats prints one JSON object of counters on standard output (then the
+// distances go only to --output, if given).
 // Bad input: a one-line message on standard error, a non-zero exit status,
 // and no output file.
 
