@@ -1,8 +1,9 @@
 // Command-line tool: exact geodesic distances from one source vertex to every
 // vertex of a triangle mesh.
 //
-//   vtp_geodesic_distances [MESH] [--source V] [--output FILE] [--stats]
+//   vtp_geodesic_distances [MESH] [--source V] [--max-distance D] [--output FILE] [--stats]
 //
+// --max-distance stops the wavefront at radius D (farther vertices: "inf").
 // Reads OFF, OBJ, PLY or STL; with no MESH it runs on a default mesh of
 // CGAL's data set.  Writes one distance per line in input vertex order
 // (%.17g, "inf" for unreachable vertices) to FILE or standard output.
@@ -20,6 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #ifndef SMVG_DEFAULT_MESH
@@ -33,6 +35,7 @@ struct Options
   std::string mesh = SMVG_DEFAULT_MESH;
   std::string output;
   long long source = 0;
+  double max_distance = std::numeric_limits<double>::infinity();
   bool stats = false;
 };
 
@@ -48,17 +51,23 @@ Options parse(int argc, char** argv)
   bool mesh_given = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if(a == "--source" || a == "--output") {
+    if(a == "--source" || a == "--output" || a == "--max-distance") {
       if(i + 1 >= argc) fail("option " + a + " needs a value");
       const std::string value = argv[++i];
       if(a == "--output") { o.output = value; continue; }
       char* end = nullptr;
+      if(a == "--max-distance") {
+        o.max_distance = std::strtod(value.c_str(), &end);
+        if(value.empty() || *end != '\0' || !(o.max_distance >= 0))
+          fail("--max-distance takes a non-negative number, not '" + value + "'");
+        continue;
+      }
       o.source = std::strtoll(value.c_str(), &end, 10);
       if(value.empty() || *end != '\0') fail("--source takes a vertex index, not '" + value + "'");
     } else if(a == "--stats") {
       o.stats = true;
     } else if(a == "--help" || a == "-h") {
-      std::cout << "usage: vtp_geodesic_distances [MESH] [--source V] [--output FILE] [--stats]\n";
+      std::cout << "usage: vtp_geodesic_distances [MESH] [--source V] [--max-distance D] [--output FILE] [--stats]\n";
       std::exit(0);
     } else if(!a.empty() && a[0] == '-') {
       fail("unknown option " + a);
@@ -94,7 +103,7 @@ int main(int argc, char** argv)
   typedef Smvg_example::Mesh::Vertex_index vertex_descriptor;
   CGAL::Surface_mesh_vtp_geodesic<Smvg_example::Mesh> geodesic(mesh);
   geodesic.add_source(vertex_descriptor(static_cast<Smvg_example::Mesh::size_type>(options.source)));
-  geodesic.propagate();
+  geodesic.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(options.max_distance));
   const CGAL::Surface_mesh_vtp_geodesics_3::Statistics& s = geodesic.statistics();
 
   double max_distance = 0;

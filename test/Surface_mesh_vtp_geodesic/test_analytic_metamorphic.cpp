@@ -594,3 +594,54 @@ TEST(Api, statistics_are_filled)
 }
 
 } // namespace
+
+// ---------------------------------------------------------------------------
+// Bounded propagation: exact within the radius, +infinity beyond, and it
+// really stops early.
+
+TEST(Bounded_propagation, maximum_distance_is_exact_within_and_stops_early)
+{
+  for(const char* name : {"elephant.off", "mushroom.off", "cheese.off"}) {
+    std::shared_ptr<const Mesh> m = cgal_mesh(name);
+    ASSERT_TRUE(m) << name;
+    const double tol = 1e-12 * bbox_diagonal(*m);
+    CGAL::Surface_mesh_vtp_geodesic<Mesh> full(*m);
+    full.add_source(vd(0));
+    full.propagate();
+    std::vector<double> d;
+    for(vertex_descriptor v : vertices(*m)) d.push_back(full.distance(v));
+    std::vector<double> sorted(d);
+    std::sort(sorted.begin(), sorted.end());
+    const double radius = sorted[sorted.size() / 2];
+
+    CGAL::Surface_mesh_vtp_geodesic<Mesh> bounded(*m);
+    bounded.add_source(vd(0));
+    bounded.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(radius));
+    std::size_t inside = 0;
+    for(vertex_descriptor v : vertices(*m)) {
+      const double db = bounded.distance(v), df = d[std::size_t(v)];
+      if(df <= radius) { ++inside; EXPECT_NEAR(db, df, tol) << name << ", vertex " << std::size_t(v); }
+      else EXPECT_TRUE(std::isinf(db)) << name << ", vertex " << std::size_t(v) << " at " << df << " beyond " << radius;
+    }
+    EXPECT_GE(inside, d.size() / 2) << name;
+    EXPECT_LT(bounded.statistics().vertices_popped, full.statistics().vertices_popped) << name;
+    EXPECT_LT(bounded.statistics().windows_propagated, full.statistics().windows_propagated) << name;
+    EXPECT_GT(bounded.statistics().pruned_beyond_maximum_distance, 0u) << name;
+  }
+}
+
+TEST(Bounded_propagation, free_function_forwards_maximum_distance)
+{
+  std::shared_ptr<const Mesh> m = cgal_mesh("elephant.off");
+  ASSERT_TRUE(m);
+  Mesh copy(*m);
+  Mesh::Property_map<vertex_descriptor, double> vdm =
+    copy.add_property_map<vertex_descriptor, double>("v:test_bounded", -1).first;
+  CGAL::Surface_mesh_vtp_geodesics_3::compute_exact_geodesic_distances(
+    copy, vdm, vd(0), CGAL::Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(0.1));
+  const std::vector<double> d = vtp_distances(*m, vd(0));
+  for(vertex_descriptor v : vertices(copy)) {
+    if(d[std::size_t(v)] <= 0.1) EXPECT_EQ(vdm[v], d[std::size_t(v)]) << "vertex " << std::size_t(v);
+    else EXPECT_TRUE(std::isinf(vdm[v])) << "vertex " << std::size_t(v);
+  }
+}

@@ -33,6 +33,8 @@ struct Statistics
   std::size_t pruned_rule_3 = 0;
   /// windows removed by checking with vertices (Case 12)
   std::size_t pruned_vertex_check = 0;
+  /// windows entirely beyond `maximum_distance`
+  std::size_t pruned_beyond_maximum_distance = 0;
   /// windows too thin to carry a path (see the traits' tolerances)
   std::size_t dropped_degenerate = 0;
   /// largest number of windows alive at once

@@ -9,6 +9,7 @@
 
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic_traits.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/parameters.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/pruning_rules.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Vertex_sorted_propagation.h>
@@ -158,12 +159,20 @@ public:
 
   /// Computes the distances from the current sources.  The window storage of
   /// an earlier call is reused, so repeated calls do not grow memory.
-  void propagate()
+  ///
+  /// Named parameter: `Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(d)`
+  /// stops the wavefront at radius `d`: vertices farther than `d` get
+  /// `+infinity`, the others their exact distance.
+  template <class CGAL_NP_TEMPLATE_PARAMETERS>
+  void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {
+    const FT maximum_distance = parameters::choose_parameter(
+      parameters::get_parameter(np, Surface_mesh_vtp_geodesics_3::internal_np::maximum_distance),
+      std::numeric_limits<FT>::infinity());
     const auto start = std::chrono::steady_clock::now();
     m_statistics = Statistics();
     m_statistics.preprocessing_time_s = m_preprocessing_time_s;
-    m_propagation.run(m_sources, m_distance, m_statistics);
+    m_propagation.run(m_sources, maximum_distance, m_distance, m_statistics);
     m_statistics.propagation_time_s = seconds_since(start);
     m_up_to_date = true;
   }

@@ -8,6 +8,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
 
@@ -26,13 +27,14 @@ namespace Surface_mesh_vtp_geodesics_3 {
   \param tm a triangle mesh
   \param vdm a writable vertex property map with a floating-point value type
   \param sources a vertex, or a range of vertices
-  \param np optional `vertex_point_map` and `geom_traits`
+  \param np optional `vertex_point_map`, `geom_traits` and, first in the chain,
+            `Surface_mesh_vtp_geodesics_3::parameters::maximum_distance`
 */
 template <class TriangleMesh, class VertexDistanceMap, class SourceRange,
           class CGAL_NP_TEMPLATE_PARAMETERS>
 void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap vdm,
                                       const SourceRange& sources,
-                                      const CGAL_NP_CLASS& np = parameters::default_values()
+                                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values()
 #ifndef DOXYGEN_RUNNING
                                       , typename std::enable_if<boost::has_range_const_iterator<SourceRange>::value>::type* = nullptr
 #endif
@@ -43,11 +45,11 @@ void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap 
   typedef Surface_mesh_vtp_geodesic_traits<Kernel> Traits;
   Surface_mesh_vtp_geodesic<TriangleMesh, Traits, VPM> geodesic(
     tm,
-    parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+    CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                  get_const_property_map(vertex_point, tm)),
-    Traits(parameters::choose_parameter<Kernel>(parameters::get_parameter(np, internal_np::geom_traits))));
+    Traits(CGAL::parameters::choose_parameter<Kernel>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits))));
   geodesic.add_sources(sources);
-  geodesic.propagate();
+  geodesic.propagate(np);
   geodesic.fill_vertex_distances(vdm);
 }
 
@@ -55,7 +57,7 @@ void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap 
 template <class TriangleMesh, class VertexDistanceMap, class CGAL_NP_TEMPLATE_PARAMETERS>
 void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap vdm,
                                       typename boost::graph_traits<TriangleMesh>::vertex_descriptor source,
-                                      const CGAL_NP_CLASS& np = parameters::default_values())
+                                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
   const typename boost::graph_traits<TriangleMesh>::vertex_descriptor one[] = { source };
   compute_exact_geodesic_distances(tm, vdm, one, np);

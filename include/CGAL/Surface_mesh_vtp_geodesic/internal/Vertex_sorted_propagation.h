@@ -70,9 +70,12 @@ public:
   // propagations, 2 gives 2.0M; more saves little and costs time.
   static const std::size_t pairwise_reach = 2;
 
-  // Distances from the nearest of `sources` (vertex indices) to every vertex.
-  void run(const std::vector<Index>& sources, std::vector<FT>& distance, Statistics& stats)
+  // Distances from the nearest of `sources` (vertex indices) to every vertex
+  // within `maximum_distance` (+infinity beyond).
+  void run(const std::vector<Index>& sources, const FT& maximum_distance,
+           std::vector<FT>& distance, Statistics& stats)
   {
+    m_maximum_distance = maximum_distance;
     const std::size_t nv = m_mesh.number_of_vertices, nh = m_mesh.origin.size();
     m_distance = &distance;
     m_stats = &stats;
@@ -116,7 +119,7 @@ private:
   void update_distance(Index v, const FT& d)
   {
     FT& dv = (*m_distance)[v];
-    if(!(d < dv)) return;
+    if(!(d < dv) || d > m_maximum_distance) return;
     dv = d;
     if(!m_popped[v]) m_queue.push(std::make_pair(d, v));
     else if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
@@ -202,6 +205,7 @@ private:
       w.sigma = sigma;
       w.k0 = w.k1 = m_mesh.length[hb];          // v on the path b -> v -> a
       w.exact0 = w.exact1 = true;
+      if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       const FT db = (*m_distance)[b], da = (*m_distance)[a];
       if(m_margin.shorter(db + L, w.distance_at_b1()) || m_margin.shorter(da + L, w.distance_at_b0())) { ++m_stats->pruned_vertex_check; continue; }
       ++m_stats->windows_from_pseudo_sources;
@@ -371,11 +375,21 @@ private:
     n.k0 = o.key_offset + x0;
     n.k1 = o.key_offset + x1;
     n.exact0 = n.exact1 = true;
+    if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(is_dominated_by_vertices(n, o.length, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
       ++m_stats->pruned_vertex_check;
       return;
     }
     push_checked(n);
+  }
+
+  // Distances only grow along a window's rays: one whose nearest point is
+  // beyond the radius reaches nothing within it.
+  bool is_beyond_maximum_distance(const Window& w) const
+  {
+    const FT nearest = (w.px >= w.b0 && w.px <= w.b1) ? w.sigma - w.py
+                                                      : (std::min)(w.distance_at_b0(), w.distance_at_b1());
+    return nearest > m_maximum_distance;
   }
 
   // Rule 2: compare the new window with the last one kept, and go back
@@ -458,6 +472,7 @@ private:
   const FT m_relative_length_tolerance;
   const Distance_margin<FT> m_margin;
   std::vector<FT>* m_distance = nullptr;
+  FT m_maximum_distance = infinity();
   Statistics* m_stats = nullptr;
 
   std::vector<unsigned char> m_popped, m_is_source, m_visited;
