@@ -3,6 +3,7 @@
 
 #include "vtp_test_meshes.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 
 namespace vtp_test {
@@ -18,6 +19,34 @@ std::vector<double> smsp_distances(const Mesh& m, vertex_descriptor source)
   d.reserve(num_vertices(m));
   for(vertex_descriptor v : vertices(m)) {
     if(is_isolated_vertex(v, m)) { d.push_back(v == source ? 0. : inf); continue; }
+    const double x = CGAL::to_double(sp.shortest_distance_to_source_points(v).first);
+    d.push_back(x < 0 ? inf : x);
+  }
+  return d;
+}
+
+std::vector<double> smsp_exact_kernel_distances(const Mesh& m, vertex_descriptor source)
+{
+  typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
+  typedef CGAL::Surface_mesh<EK::Point_3> Exact_mesh;
+  // Same vertex indices as m (copy_face_graph does not keep them).
+  Exact_mesh em;
+  for(vertex_descriptor v : vertices(m))
+    em.add_vertex(EK::Point_3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  for(Mesh::Face_index f : faces(m)) {
+    std::vector<Exact_mesh::Vertex_index> corners;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, m), m))
+      corners.push_back(Exact_mesh::Vertex_index(std::size_t(v)));
+    em.add_face(corners);
+  }
+  typedef CGAL::Surface_mesh_shortest_path_traits<EK, Exact_mesh> Traits;
+  CGAL::Surface_mesh_shortest_path<Traits> sp(em);
+  sp.add_source_point(Exact_mesh::Vertex_index(std::size_t(source)));
+  sp.build_sequence_tree();
+  std::vector<double> d;
+  d.reserve(num_vertices(em));
+  for(Exact_mesh::Vertex_index v : vertices(em)) {
+    if(is_isolated_vertex(v, em)) { d.push_back(std::size_t(v) == std::size_t(source) ? 0. : inf); continue; }
     const double x = CGAL::to_double(sp.shortest_distance_to_source_points(v).first);
     d.push_back(x < 0 ? inf : x);
   }

@@ -6,7 +6,10 @@
 // Known oracle defects (not compared against SMSP here): from vertex 0,
 // SMSP returns distances that are too long on oblong.off (3 vertices, about
 // 2.6e-4 relative) and on blade.off (15 vertices, about 5e-8 relative).
-// Those two meshes are checked with the invariants and with d <= SMSP + tol.
+// Those two meshes are checked with the invariants and with d <= SMSP + tol;
+// oblong.off also against SMSP with the exact-constructions kernel, which
+// agrees with us there (1e-12 x diagonal, three sources).  blade.off is too
+// large for that kernel within the test budget.
 
 #include "vtp_test_meshes.h"
 
@@ -156,3 +159,22 @@ INSTANTIATE_TEST_SUITE_P(Smsp_defects, Not_longer_than_smsp,
   ::testing::ValuesIn(cases_of({"oblong.off", "blade.off"})), case_name);
 
 } // namespace
+
+// On oblong.off SMSP with Epick is too long at 3 vertices from vertex 0
+// (2.6e-4 relative); with Epeck it agrees with three other exact codes.  So
+// the exact-kernel SMSP is the oracle here, at the usual tolerance.
+class Against_exact_kernel_smsp : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Against_exact_kernel_smsp, distances_match_to_1e12_of_the_diagonal)
+{
+  const Case& c = GetParam();
+  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
+  ASSERT_TRUE(m);
+  const vertex_descriptor s = source_of_slot(*m, c.slot);
+  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
+  const double tol = relative_tolerance * bbox_diagonal(*m);
+  EXPECT_TRUE(distances_match(vtp_distances(*m, s), smsp_exact_kernel_distances(*m, s), tol, "SMSP with Epeck"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Smsp_defects, Against_exact_kernel_smsp,
+  ::testing::ValuesIn(cases_of({"oblong.off"})), case_name);

@@ -180,6 +180,10 @@ inline std::vector<double> vtp_distances(const Mesh& m, vertex_descriptor s)
 /// smsp_oracle.cpp (a translation unit of its own: SMSP is slow to compile).
 std::vector<double> smsp_distances(const Mesh& m, vertex_descriptor source);
 
+/// The same with Exact_predicates_exact_constructions_kernel: slow, for the
+/// small meshes where SMSP with Epick is known to be wrong (oblong.off).
+std::vector<double> smsp_exact_kernel_distances(const Mesh& m, vertex_descriptor source);
+
 /// Dijkstra along the edges: an upper bound of the geodesic distance.
 template <class PolygonMesh>
 std::vector<double> dijkstra_distances(const PolygonMesh& pm,
