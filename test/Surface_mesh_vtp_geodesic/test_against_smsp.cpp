@@ -141,15 +141,7 @@ TEST_P(Not_longer_than_smsp, distances_at_most_smsp)
   const std::vector<double> d = vtp_distances(*m, s);
   std::size_t smsp_longer = 0;
   double worst = 0;
-  for(std::size_t i = 0; i < d.size(); ++i) {
-    ASSERT_EQ(std::isinf(d[i]), std::isinf(ref[i])) << "vertex " << i;
-    if(std::isinf(d[i])) continue;
-    EXPECT_LE(d[i], ref[i] + tol) << "vertex " << i;
-    if(ref[i] - d[i] > tol) {
-      ++smsp_longer;
-      worst = std::max(worst, (ref[i] - d[i]) / ref[i]);
-    }
-  }
+  EXPECT_TRUE(not_longer_than(d, ref, tol, smsp_longer, worst));
   std::cout << "[ info     ] " << c.mesh << " source " << std::size_t(s) << ": SMSP longer than VTP by more than "
             << tol << " at " << smsp_longer << " vertices (worst " << worst << " relative)" << std::endl;
   RecordProperty("smsp_longer_vertices", std::to_string(smsp_longer));

@@ -53,12 +53,7 @@ TEST_P(Sweep, from_first_vertex_against_smsp)
   if(smsp_defects.count(name)) {
     std::size_t smsp_longer = 0;
     double worst = 0;
-    for(std::size_t i = 0; i < d.size(); ++i) {
-      ASSERT_EQ(std::isinf(d[i]), std::isinf(ref[i])) << "vertex " << i;
-      if(std::isinf(d[i])) continue;
-      EXPECT_LE(d[i], ref[i] + tol) << "vertex " << i;
-      if(ref[i] - d[i] > tol) { ++smsp_longer; worst = std::max(worst, (ref[i] - d[i]) / ref[i]); }
-    }
+    EXPECT_TRUE(not_longer_than(d, ref, tol, smsp_longer, worst));
     std::cout << "[ info     ] known SMSP defect on " << name << ": SMSP longer at " << smsp_longer
               << " vertices (worst " << worst << " relative)" << std::endl;
     EXPECT_TRUE(check_geodesic_invariants(*m, std::vector<std::size_t>(1, std::size_t(s)), d, tol));

@@ -219,6 +219,30 @@ std::vector<double> dijkstra_distances(const PolygonMesh& pm,
   return d;
 }
 
+/// For an oracle known to be too long at some vertices (SMSP on oblong.off
+/// and blade.off): `d` must never be longer than `ref` + tol, and reach the
+/// same vertices.  Counts where `ref` is longer, and by how much (relative).
+inline ::testing::AssertionResult not_longer_than(const std::vector<double>& d, const std::vector<double>& ref,
+                                                  double tol, std::size_t& ref_longer, double& worst_relative)
+{
+  ref_longer = 0;
+  worst_relative = 0;
+  if(d.size() != ref.size()) return ::testing::AssertionFailure() << "size " << d.size() << " vs " << ref.size();
+  for(std::size_t i = 0; i < d.size(); ++i) {
+    if(std::isinf(d[i]) != std::isinf(ref[i]))
+      return ::testing::AssertionFailure() << "vertex " << i << ": reachability differs (" << d[i] << " vs " << ref[i] << ")";
+    if(std::isinf(d[i])) continue;
+    if(d[i] > ref[i] + tol)
+      return ::testing::AssertionFailure() << "vertex " << i << ": " << std::setprecision(17) << d[i]
+                                           << " is longer than the oracle's " << ref[i];
+    if(ref[i] - d[i] > tol) {
+      ++ref_longer;
+      worst_relative = std::max(worst_relative, (ref[i] - d[i]) / ref[i]);
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 /// Compares `d` to `ref` vertex by vertex: |d - ref| <= tol, infinity must
 /// match infinity.  On failure reports how many vertices differ and the worst
 /// ones with their values.
