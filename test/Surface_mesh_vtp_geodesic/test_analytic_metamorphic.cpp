@@ -449,6 +449,45 @@ TEST(Api, several_sources_give_the_minimum_of_single_sources)
   }
 }
 
+TEST(Api, nearest_source_labels_agree_with_single_source_runs)
+{
+  for(const std::string name : {"elephant.off", "b9_mesh.off", "mushroom.off"}) {
+    SCOPED_TRACE(name);
+    std::shared_ptr<const Mesh> m = cgal_mesh(name);
+    ASSERT_TRUE(m);
+    const double diagonal = bbox_diagonal(*m);
+    const vertex_descriptor v0 = first_non_isolated_vertex(*m);
+    std::vector<vertex_descriptor> sources = pseudo_random_vertices(*m, 4, v0, 7u);
+    sources.push_back(v0);
+    std::vector<std::vector<double> > single;
+    for(vertex_descriptor s : sources) single.push_back(vtp_distances(*m, s));
+
+    CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(*m);
+    geodesic.add_sources(sources);
+    geodesic.propagate();
+    std::size_t unique = 0;
+    for(vertex_descriptor v : vertices(*m)) {
+      const std::size_t i = std::size_t(v);
+      std::vector<double> d;
+      for(const std::vector<double>& s : single) d.push_back(s[i]);
+      const std::size_t best = std::size_t(std::min_element(d.begin(), d.end()) - d.begin());
+      const std::size_t label = geodesic.nearest_source(v);
+      if(std::isinf(d[best])) { EXPECT_EQ(label, std::size_t(-1)) << "vertex " << i; continue; }
+      ASSERT_LT(label, sources.size()) << "vertex " << i;
+      // The reported source realises the reported distance.
+      EXPECT_NEAR(d[label], geodesic.distance(v), rel_tol * diagonal) << "vertex " << i;
+      std::vector<double> others(d);
+      others.erase(others.begin() + best);
+      if(*std::min_element(others.begin(), others.end()) - d[best] > 1e-9 * diagonal) {
+        ++unique;
+        EXPECT_EQ(label, best) << "vertex " << i;
+      }
+    }
+    EXPECT_GT(unique, num_vertices(*m) / 2);
+    for(std::size_t k = 0; k < sources.size(); ++k) EXPECT_EQ(geodesic.nearest_source(sources[k]), k);
+  }
+}
+
 TEST(Api, reusing_the_object_gives_the_results_of_a_fresh_object)
 {
   std::shared_ptr<const Mesh> m = cgal_mesh("elephant-with-holes.off");

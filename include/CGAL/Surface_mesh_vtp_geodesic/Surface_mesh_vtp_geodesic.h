@@ -172,7 +172,7 @@ public:
     const auto start = std::chrono::steady_clock::now();
     m_statistics = Statistics();
     m_statistics.preprocessing_time_s = m_preprocessing_time_s;
-    m_propagation.run(m_sources, maximum_distance, m_distance, m_statistics);
+    m_propagation.run(m_sources, maximum_distance, m_distance, m_nearest_source, m_statistics);
     m_statistics.propagation_time_s = seconds_since(start);
     m_up_to_date = true;
   }
@@ -190,6 +190,16 @@ public:
   {
     check_up_to_date();
     return m_distance[index(v)];
+  }
+
+  /// The position in `sources()` of the source nearest to `v` (a geodesic
+  /// Voronoi label), or `std::size_t(-1)` if no source reaches `v`.  Where two
+  /// sources are equally near, either may be reported.
+  std::size_t nearest_source(vertex_descriptor v) const
+  {
+    check_up_to_date();
+    const internal_index s = m_nearest_source[index(v)];
+    return s == Surface_mesh_vtp_geodesics_3::internal::null_index ? std::size_t(-1) : std::size_t(s);
   }
 
   /// Writes the distance of every vertex into `vdm`, a writable property map
@@ -234,6 +244,7 @@ private:
   std::vector<internal_index> m_sources;
   std::vector<vertex_descriptor> m_source_vertices;
   std::vector<FT> m_distance;
+  std::vector<internal_index> m_nearest_source;
   Statistics m_statistics;
   double m_preprocessing_time_s = 0;
   bool m_up_to_date = false;

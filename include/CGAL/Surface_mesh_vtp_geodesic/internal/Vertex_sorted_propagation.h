@@ -71,11 +71,14 @@ public:
   static const std::size_t pairwise_reach = 2;
 
   // Distances from the nearest of `sources` (vertex indices) to every vertex
-  // within `maximum_distance` (+infinity beyond).
+  // within `maximum_distance` (+infinity beyond), and the position in
+  // `sources` of that nearest source (null_index where unreached).
   void run(const std::vector<Index>& sources, const FT& maximum_distance,
-           std::vector<FT>& distance, Statistics& stats)
+           std::vector<FT>& distance, std::vector<Index>& nearest_source, Statistics& stats)
   {
     m_maximum_distance = maximum_distance;
+    m_nearest_source = &nearest_source;
+    nearest_source.assign(m_mesh.number_of_vertices, null_index);
     const std::size_t nv = m_mesh.number_of_vertices, nh = m_mesh.origin.size();
     m_distance = &distance;
     m_stats = &stats;
@@ -93,9 +96,9 @@ public:
     m_geodesic_update.clear();
     m_emissions.clear();
 
-    for(Index s : sources) {
-      m_is_source[s] = 1;
-      update_distance(s, FT(0));
+    for(std::size_t i = 0; i < sources.size(); ++i) {
+      m_is_source[sources[i]] = 1;
+      update_distance(sources[i], FT(0), static_cast<Index>(i));
     }
 
     for(;;) {
@@ -116,11 +119,12 @@ private:
   // ------------------------------------------------------------------
   // Vertices, faces, queues
 
-  void update_distance(Index v, const FT& d)
+  void update_distance(Index v, const FT& d, Index source)
   {
     FT& dv = (*m_distance)[v];
     if(!(d < dv) || d > m_maximum_distance) return;
     dv = d;
+    (*m_nearest_source)[v] = source;
     if(!m_popped[v]) m_queue.push(std::make_pair(d, v));
     else if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
   }
@@ -184,6 +188,7 @@ private:
   void emit_pseudo_source_windows(Index v)
   {
     const FT sigma = (*m_distance)[v];
+    const Index source = (*m_nearest_source)[v];
     if(!(sigma < m_emitted_sigma[v])) return;
     m_emitted_sigma[v] = sigma;
     ++m_stats->pseudo_source_emissions;
@@ -192,8 +197,8 @@ private:
       const Index h = next_halfedge(hv);        // a -> b, opposite to v
       const Index hb = next_halfedge(h);        // b -> v
       const Index a = m_mesh.origin[h], b = m_mesh.origin[hb];
-      update_distance(a, sigma + m_mesh.length[hv]);
-      update_distance(b, sigma + m_mesh.length[hb]);
+      update_distance(a, sigma + m_mesh.length[hv], source);
+      update_distance(b, sigma + m_mesh.length[hb], source);
       const Index target = m_mesh.opposite_halfedge[h];
       const FT L = m_mesh.length[h], ay = m_mesh.apex_y[h];
       if(target == null_index || !(L > FT(0))) continue;
@@ -203,6 +208,7 @@ private:
       w.px = L - m_mesh.apex_x[h]; w.py = -ay;
       w.d0 = m_mesh.length[hb]; w.d1 = m_mesh.length[hv];
       w.sigma = sigma;
+      w.source = source;
       w.k0 = w.k1 = m_mesh.length[hb];          // v on the path b -> v -> a
       w.exact0 = w.exact1 = true;
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
@@ -228,6 +234,7 @@ private:
     // Rule 1: the list's distance to C and its separating point.
     m_visibility.clear();
     FT best = infinity(), separating_point = FT(0);
+    Index best_source = null_index;
     for(Index i = list.head; i != null_index; i = m_arena[i].next) {
       const Window& w = m_arena[i];
       if(!(w.py < FT(0)) || !(L > FT(0))) {
@@ -244,7 +251,7 @@ private:
           for(const FT& x : candidates) {
             const FT dx = cx - x;
             const FT d = distance_at(w, x) + CGAL::sqrt(dx * dx + cy * cy);
-            if(d < best) { best = d; separating_point = x; }
+            if(d < best) { best = d; separating_point = x; best_source = w.source; }
           }
         }
         continue;
@@ -252,9 +259,9 @@ private:
       const Apex_visibility<FT> a = apex_visibility(w, cx, cy);
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
-      if(a.distance < best) { best = a.distance; separating_point = a.sp; }
+      if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; }
     }
-    update_distance(vc, best);
+    update_distance(vc, best, best_source);
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
@@ -355,6 +362,7 @@ private:
     Window n;
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
+    n.source = w.source;
     const FT apex_param = o.left ? o.length : FT(0);
     FT s0, s1;
     if(along_line) {
@@ -472,6 +480,7 @@ private:
   const FT m_relative_length_tolerance;
   const Distance_margin<FT> m_margin;
   std::vector<FT>* m_distance = nullptr;
+  std::vector<Index>* m_nearest_source = nullptr;
   FT m_maximum_distance = infinity();
   Statistics* m_stats = nullptr;
 

@@ -45,6 +45,7 @@ struct Window
   FT sigma;
   FT k0, k1;
   bool exact0, exact1;
+  Index source;       // which source the paths of the window come from
   Index prev, next;   // intrusive doubly linked window list
 
   FT distance_at_b0() const { return sigma + d0; }
