@@ -3,7 +3,10 @@
 // one process, one thread.  Each time includes the method's own
 // preprocessing; the best of --repeat runs is reported.
 //
-//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp]
+//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K]
+//
+// --sources K adds a second table for K sources (V and K-1 vertices spread
+// over the index range), this package against Surface_mesh_shortest_path.
 
 #include "read_triangle_mesh.h"
 
@@ -37,14 +40,14 @@ struct Run
   std::vector<double> distance;
 };
 
-Run run_vtp(const Mesh& mesh, vertex_descriptor source, int repeat,
+Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int repeat,
             CGAL::Surface_mesh_vtp_geodesics_3::Statistics& stats)
 {
   Run r;
   for(int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(mesh);
-    geodesic.add_source(source);
+    geodesic.add_sources(sources);
     geodesic.propagate();
     r.time_s = (std::min)(r.time_s, seconds(start));
     stats = geodesic.statistics();
@@ -54,14 +57,14 @@ Run run_vtp(const Mesh& mesh, vertex_descriptor source, int repeat,
   return r;
 }
 
-Run run_smsp(const Mesh& mesh, vertex_descriptor source, int repeat)
+Run run_smsp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int repeat)
 {
   typedef CGAL::Surface_mesh_shortest_path_traits<Smvg_example::Kernel, Mesh> Traits;
   Run r;
   for(int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     CGAL::Surface_mesh_shortest_path<Traits> shortest_paths(mesh);
-    shortest_paths.add_source_point(source);
+    shortest_paths.add_source_points(sources.begin(), sources.end());
     shortest_paths.build_sequence_tree();
     r.time_s = (std::min)(r.time_s, seconds(start));
     r.distance.clear();
@@ -111,13 +114,15 @@ int main(int argc, char** argv)
   long long source = 0;
   int repeat = 1;
   bool smsp = true;
+  int source_count = 0;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--source" && i + 1 < argc) source = std::atoll(argv[++i]);
     else if(a == "--repeat" && i + 1 < argc) repeat = (std::max)(1, std::atoi(argv[++i]));
     else if(a == "--no-smsp") smsp = false;
+    else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(1, std::atoi(argv[++i]));
     else if(!a.empty() && a[0] != '-' && path.empty()) path = a;
-    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp]\n"; return 1; }
+    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K]\n"; return 1; }
   }
   if(path.empty()) { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp]\n"; return 1; }
 
@@ -131,10 +136,10 @@ int main(int argc, char** argv)
                                     CGAL::square(bb.zmax() - bb.zmin()));
 
   CGAL::Surface_mesh_vtp_geodesics_3::Statistics stats;
-  const Run vtp = run_vtp(mesh, s, repeat, stats);
+  const Run vtp = run_vtp(mesh, std::vector<vertex_descriptor>(1, s), repeat, stats);
   const Run heat = run_heat(mesh, s, repeat);
   Run reference;
-  if(smsp) reference = run_smsp(mesh, s, repeat);
+  if(smsp) reference = run_smsp(mesh, std::vector<vertex_descriptor>(1, s), repeat);
 
   std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d, bbox diagonal %.6g\n",
               path.c_str(), static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)),
@@ -152,5 +157,21 @@ int main(int argc, char** argv)
   const double heat_err = max_difference(heat.distance, smsp ? reference.distance : vtp.distance, mismatched) / diagonal;
   std::printf("%-28s %10.4f %12.2f %12s %14s %16.3g%s\n", "Heat_method_3 (direct)", heat.time_s, base / heat.time_s,
               "-", "-", heat_err, smsp ? "" : " (vs VTP)");
+
+  if(source_count > 1) {
+    std::vector<vertex_descriptor> sources(1, s);
+    for(int k = 1; k < source_count; ++k)
+      sources.push_back(vertex_descriptor(static_cast<Mesh::size_type>((std::size_t(s) + k * num_vertices(mesh) / source_count) % num_vertices(mesh))));
+    CGAL::Surface_mesh_vtp_geodesics_3::Statistics multi_stats;
+    const Run vtp_multi = run_vtp(mesh, sources, repeat, multi_stats);
+    const Run smsp_multi = run_smsp(mesh, sources, repeat);
+    std::size_t mismatched_multi = 0;
+    const double err = max_difference(vtp_multi.distance, smsp_multi.distance, mismatched_multi) / diagonal;
+    std::printf("\n%d sources:\n", source_count);
+    std::printf("%-28s %10.4f %12.2f %12zu %14zu %16.3g%s\n", "Surface_mesh_vtp_geodesic", vtp_multi.time_s,
+                smsp_multi.time_s / vtp_multi.time_s, multi_stats.peak_live_windows, multi_stats.windows_propagated, err,
+                mismatched_multi ? " (reachability differs!)" : "");
+    std::printf("%-28s %10.4f %12.2f %12s %14s %16s\n", "Surface_mesh_shortest_path", smsp_multi.time_s, 1.0, "-", "-", "0");
+  }
   return 0;
 }
