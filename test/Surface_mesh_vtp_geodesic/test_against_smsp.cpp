@@ -65,25 +65,38 @@ std::shared_ptr<const Mesh> load_or_fail(const std::string& name)
   return m;
 }
 
+// A case's mesh, source vertex and tolerance, loaded before each test.
+class Case_test : public ::testing::TestWithParam<Case>
+{
+protected:
+  void SetUp() override
+  {
+    const Case& c = GetParam();
+    mesh = load_or_fail(c.mesh);
+    ASSERT_TRUE(mesh);
+    source = source_of_slot(*mesh, c.slot);
+    ASSERT_NE(source, Mesh::null_vertex());
+    tol = relative_tolerance * bbox_diagonal(*mesh);
+  }
+  std::string label() const { return GetParam().mesh + ", source vertex " + std::to_string(std::size_t(source)); }
+
+  std::shared_ptr<const Mesh> mesh;
+  vertex_descriptor source;
+  double tol = 0;
+};
+
 // ---------------------------------------------------------------------------
 // Comparison with SMSP
 
-class Against_smsp : public ::testing::TestWithParam<Case> {};
+class Against_smsp : public Case_test {};
 
 TEST_P(Against_smsp, distances_match_to_1e12_of_the_diagonal)
 {
-  const Case& c = GetParam();
-  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
-  ASSERT_TRUE(m);
-  const vertex_descriptor s = source_of_slot(*m, c.slot);
-  ASSERT_NE(s, Mesh::null_vertex());
-  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
-  RecordProperty("source_vertex", std::to_string(std::size_t(s)));
-  const double tol = relative_tolerance * bbox_diagonal(*m);
-
-  const std::vector<double> ref = smsp_distances(*m, s);
-  const std::vector<double> d = vtp_distances(*m, s);
-  EXPECT_EQ(d[std::size_t(s)], 0.);
+  SCOPED_TRACE(label());
+  RecordProperty("source_vertex", std::to_string(std::size_t(source)));
+  const std::vector<double> ref = smsp_distances(*mesh, source);
+  const std::vector<double> d = vtp_distances(*mesh, source);
+  EXPECT_EQ(d[std::size_t(source)], 0.);
   EXPECT_TRUE(distances_match(d, ref, tol, "SMSP"));
 }
 
@@ -104,19 +117,13 @@ INSTANTIATE_TEST_SUITE_P(Cgal_data, Against_smsp,
 // ---------------------------------------------------------------------------
 // Invariants, including the two meshes where SMSP is wrong
 
-class Invariants : public ::testing::TestWithParam<Case> {};
+class Invariants : public Case_test {};
 
 TEST_P(Invariants, euclidean_dijkstra_and_lipschitz_bounds)
 {
-  const Case& c = GetParam();
-  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
-  ASSERT_TRUE(m);
-  const vertex_descriptor s = source_of_slot(*m, c.slot);
-  ASSERT_NE(s, Mesh::null_vertex());
-  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
-  const double tol = relative_tolerance * bbox_diagonal(*m);
-  const std::vector<double> d = vtp_distances(*m, s);
-  EXPECT_TRUE(check_geodesic_invariants(*m, std::vector<std::size_t>(1, std::size_t(s)), d, tol));
+  SCOPED_TRACE(label());
+  const std::vector<double> d = vtp_distances(*mesh, source);
+  EXPECT_TRUE(check_geodesic_invariants(*mesh, std::vector<std::size_t>(1, std::size_t(source)), d, tol));
 }
 
 INSTANTIATE_TEST_SUITE_P(Cgal_data, Invariants,
@@ -127,22 +134,17 @@ INSTANTIATE_TEST_SUITE_P(Cgal_data, Invariants,
 
 // On oblong.off and blade.off SMSP's distances are too long at a few vertices
 // (a known defect of SMSP); ours must never be longer than SMSP's.
-class Not_longer_than_smsp : public ::testing::TestWithParam<Case> {};
+class Not_longer_than_smsp : public Case_test {};
 
 TEST_P(Not_longer_than_smsp, distances_at_most_smsp)
 {
-  const Case& c = GetParam();
-  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
-  ASSERT_TRUE(m);
-  const vertex_descriptor s = source_of_slot(*m, c.slot);
-  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
-  const double tol = relative_tolerance * bbox_diagonal(*m);
-  const std::vector<double> ref = smsp_distances(*m, s);
-  const std::vector<double> d = vtp_distances(*m, s);
+  SCOPED_TRACE(label());
+  const std::vector<double> ref = smsp_distances(*mesh, source);
+  const std::vector<double> d = vtp_distances(*mesh, source);
   std::size_t smsp_longer = 0;
   double worst = 0;
   EXPECT_TRUE(not_longer_than(d, ref, tol, smsp_longer, worst));
-  std::cout << "[ info     ] " << c.mesh << " source " << std::size_t(s) << ": SMSP longer than VTP by more than "
+  std::cout << "[ info     ] " << label() << ": SMSP longer than VTP by more than "
             << tol << " at " << smsp_longer << " vertices (worst " << worst << " relative)" << std::endl;
   RecordProperty("smsp_longer_vertices", std::to_string(smsp_longer));
 }
@@ -150,23 +152,19 @@ TEST_P(Not_longer_than_smsp, distances_at_most_smsp)
 INSTANTIATE_TEST_SUITE_P(Smsp_defects, Not_longer_than_smsp,
   ::testing::ValuesIn(cases_of({"oblong.off", "blade.off"})), case_name);
 
-} // namespace
-
 // On oblong.off SMSP with Epick is too long at 3 vertices from vertex 0
 // (2.6e-4 relative); with Epeck it agrees with three other exact codes.  So
 // the exact-kernel SMSP is the oracle here, at the usual tolerance.
-class Against_exact_kernel_smsp : public ::testing::TestWithParam<Case> {};
+class Against_exact_kernel_smsp : public Case_test {};
 
 TEST_P(Against_exact_kernel_smsp, distances_match_to_1e12_of_the_diagonal)
 {
-  const Case& c = GetParam();
-  std::shared_ptr<const Mesh> m = load_or_fail(c.mesh);
-  ASSERT_TRUE(m);
-  const vertex_descriptor s = source_of_slot(*m, c.slot);
-  SCOPED_TRACE(c.mesh + ", source vertex " + std::to_string(std::size_t(s)));
-  const double tol = relative_tolerance * bbox_diagonal(*m);
-  EXPECT_TRUE(distances_match(vtp_distances(*m, s), smsp_exact_kernel_distances(*m, s), tol, "SMSP with Epeck"));
+  SCOPED_TRACE(label());
+  EXPECT_TRUE(distances_match(vtp_distances(*mesh, source), smsp_exact_kernel_distances(*mesh, source), tol,
+                              "SMSP with Epeck"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Smsp_defects, Against_exact_kernel_smsp,
   ::testing::ValuesIn(cases_of({"oblong.off"})), case_name);
+
+} // namespace
