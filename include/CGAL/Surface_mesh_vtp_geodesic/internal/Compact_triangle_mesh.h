@@ -49,9 +49,7 @@ struct Compact_triangle_mesh
   // Per vertex: the halfedges leaving it (one per incident face corner).
   std::vector<Index> corner_begin;
   std::vector<Index> corners;
-  std::vector<unsigned char> is_pseudo_source;   // border, saddle or non-manifold
-
-  Index apex(Index h) const { return origin[prev_halfedge(h)]; }
+  std::vector<unsigned char> is_pseudo_source;   // border, saddle, non-manifold, zero-area face
 
   template <class TriangleMesh, class VertexIndexMap, class VertexPointMap, class Traits>
   void build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, const Traits& traits)

@@ -128,7 +128,6 @@ public:
     l = Window_list();
   }
 
-  std::size_t live() const { return m_live; }
   std::size_t peak_live() const { return m_peak_live; }
   std::size_t capacity() const { return m_windows.capacity(); }
 
