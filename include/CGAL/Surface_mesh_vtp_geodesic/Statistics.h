@@ -37,6 +37,8 @@ struct Statistics
   std::size_t pruned_beyond_maximum_distance = 0;
   /// windows too thin to carry a path (see the traits' tolerances)
   std::size_t dropped_degenerate = 0;
+  /// windows kept for queries at surface points (see `record_windows`)
+  std::size_t recorded_windows = 0;
   /// largest number of windows alive at once
   std::size_t peak_live_windows = 0;
   /// vertices taken from the priority queue

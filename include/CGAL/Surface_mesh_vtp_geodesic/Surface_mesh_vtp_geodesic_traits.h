@@ -109,6 +109,11 @@ public:
   /// Computed lengths are accurate to about 1e-15 relative.
   static double relative_distance_tolerance() { return 1e-11; }
 
+  /// A source or query location whose barycentric coordinate is below this
+  /// is taken to lie on the opposite edge (or at a vertex, for two): a vertex
+  /// given as a face location is that vertex (CGAL issue 9646).
+  static double barycentric_snapping_tolerance() { return 1e-12; }
+
   /// A vertex is a saddle, hence a pseudo-source, if its angle sum exceeds
   /// 2 pi by more than this (relative) amount.  Treating a saddle of excess
   /// eps as flat changes distances by O(eps^2); rounding puts the angle sum

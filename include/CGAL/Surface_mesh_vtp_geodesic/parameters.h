@@ -3,9 +3,9 @@
 // Author(s) : The Surface_mesh_vtp_geodesic developers
 //
 // The package's own named parameters.  Out of CGAL's tree they cannot join
-// CGAL's central list, so they must come first in a chain:
-//   Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(d).geom_traits(gt)
-// compiles, the other order does not.
+// CGAL's central list, so they must come first in a chain; among themselves
+// they chain in any order:
+//   Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(d).stop_vertices(targets)
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_PARAMETERS_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_PARAMETERS_H
@@ -17,7 +17,29 @@ namespace Surface_mesh_vtp_geodesics_3 {
 
 namespace internal_np {
 enum maximum_distance_t { maximum_distance };
+enum stop_vertices_t { stop_vertices };
+enum record_windows_t { record_windows };
 } // namespace internal_np
+
+// CGAL's parameter pack, plus member functions for the parameters above.
+template <class T, class Tag, class Base = CGAL::internal_np::No_property>
+struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_parameters;
+  typedef Named_function_parameters<T, Tag, Base> self;
+  using Cgal_parameters::Cgal_parameters;
+
+  template <class FT>
+  Named_function_parameters<FT, internal_np::maximum_distance_t, self> maximum_distance(const FT& d) const
+  { return Named_function_parameters<FT, internal_np::maximum_distance_t, self>(d, *this); }
+
+  template <class VertexRange>
+  Named_function_parameters<VertexRange, internal_np::stop_vertices_t, self> stop_vertices(const VertexRange& r) const
+  { return Named_function_parameters<VertexRange, internal_np::stop_vertices_t, self>(r, *this); }
+
+  Named_function_parameters<bool, internal_np::record_windows_t, self> record_windows(bool b) const
+  { return Named_function_parameters<bool, internal_np::record_windows_t, self>(b, *this); }
+};
 
 namespace parameters {
 
@@ -27,10 +49,35 @@ namespace parameters {
   farther than `d` get `+infinity`, vertices within `d` their exact distance.
 */
 template <class FT>
-CGAL::Named_function_parameters<FT, internal_np::maximum_distance_t>
+Named_function_parameters<FT, internal_np::maximum_distance_t>
 maximum_distance(const FT& d)
 {
-  return CGAL::Named_function_parameters<FT, internal_np::maximum_distance_t>(d);
+  return Named_function_parameters<FT, internal_np::maximum_distance_t>(d);
+}
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  Stops the propagation as soon as the distance of every vertex of `range`
+  is final.  Vertices whose distance is not final then get `+infinity`:
+  every finite distance is exact.
+*/
+template <class VertexRange>
+Named_function_parameters<VertexRange, internal_np::stop_vertices_t>
+stop_vertices(const VertexRange& range)
+{
+  return Named_function_parameters<VertexRange, internal_np::stop_vertices_t>(range);
+}
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  `record_windows(false)` keeps only the vertex distances: less memory and a
+  little less time, but no queries at surface points, no shortest paths and
+  no isolines after that propagation.  Default: `true`.
+*/
+inline Named_function_parameters<bool, internal_np::record_windows_t>
+record_windows(bool b)
+{
+  return Named_function_parameters<bool, internal_np::record_windows_t>(b);
 }
 
 } // namespace parameters

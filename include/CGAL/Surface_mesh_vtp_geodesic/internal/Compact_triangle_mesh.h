@@ -108,6 +108,12 @@ struct Compact_triangle_mesh
     classify_vertices(traits);
   }
 
+  std::size_t memory_bytes() const
+  {
+    return (origin.capacity() + opposite_halfedge.capacity() + corner_begin.capacity() + corners.capacity()) * sizeof(Index) +
+           (length.capacity() + apex_x.capacity() + apex_y.capacity()) * sizeof(FT) + is_pseudo_source.capacity();
+  }
+
 private:
   void build_vertex_corners()
   {

@@ -26,6 +26,8 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
@@ -42,6 +44,28 @@
 namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 namespace internal {
+
+// What one propagation is asked for.
+template <class FT>
+struct Propagation_request
+{
+  std::vector<Point_source<FT> > sources;
+  FT maximum_distance = std::numeric_limits<FT>::infinity();
+  std::vector<Index> stop_vertices;   // stop once these are final; empty: run to the end
+  bool record_windows = true;         // keep what surface queries need
+};
+
+// What it gives: every finite distance is exact, and no distance above
+// `exact_bound` is finite (the radius of a bounded propagation, or the
+// wavefront where a targeted one stopped; +infinity for a complete one).
+template <class FT>
+struct Propagation_result
+{
+  std::vector<FT> distance;
+  std::vector<Index> nearest_source;   // position in the request's sources
+  FT exact_bound = std::numeric_limits<FT>::infinity();
+  Recorded_windows<FT> windows;        // empty unless requested
+};
 
 template <class FT, class Traits>
 class Vertex_sorted_propagation
@@ -70,19 +94,21 @@ public:
   // propagations, 2 gives 2.0M; more saves little and costs time.
   static const std::size_t pairwise_reach = 2;
 
-  // Distances from the nearest of `sources` (vertex indices) to every vertex
-  // within `maximum_distance` (+infinity beyond), and the position in
-  // `sources` of that nearest source (null_index where unreached).
-  void run(const std::vector<Index>& sources, const FT& maximum_distance,
-           std::vector<FT>& distance, std::vector<Index>& nearest_source, Statistics& stats)
+  // Distances from the nearest source to every vertex within the request's
+  // limits, and the position in the request's sources of that nearest source.
+  void run(const Propagation_request<FT>& request, Propagation_result<FT>& result, Statistics& stats)
   {
-    m_maximum_distance = maximum_distance;
-    m_nearest_source = &nearest_source;
-    nearest_source.assign(m_mesh.number_of_vertices, null_index);
     const std::size_t nv = m_mesh.number_of_vertices, nh = m_mesh.origin.size();
-    m_distance = &distance;
+    m_maximum_distance = request.maximum_distance;
+    m_distance = &result.distance;
+    m_nearest_source = &result.nearest_source;
     m_stats = &stats;
-    distance.assign(nv, infinity());
+    result.distance.assign(nv, infinity());
+    result.nearest_source.assign(nv, null_index);
+    result.exact_bound = m_maximum_distance;
+    m_record = request.record_windows ? &result.windows : nullptr;
+    if(m_record) m_record->reset(nh);
+    else result.windows.reset(0);
     m_popped.assign(nv, 0);
     m_is_source.assign(nv, 0);
     m_emitted_sigma.assign(nv, infinity());
@@ -91,28 +117,59 @@ public:
     m_epoch = 0;
     m_pending.assign(nh, Window_list());
     m_pending_count = 0;
+    m_is_listed_pending.assign(nh, 0);
+    m_pending_halfedges.clear();
     m_arena.clear();
     m_queue = Vertex_queue();
     m_geodesic_update.clear();
     m_emissions.clear();
+    m_is_target.assign(nv, 0);
+    m_targets_left = 0;
+    for(Index t : request.stop_vertices)
+      if(!m_is_target[t]) { m_is_target[t] = 1; ++m_targets_left; }
+    const bool targeted = m_targets_left > 0;
 
-    for(std::size_t i = 0; i < sources.size(); ++i) {
-      m_is_source[sources[i]] = 1;
-      update_distance(sources[i], FT(0), static_cast<Index>(i));
+    for(std::size_t i = 0; i < request.sources.size(); ++i) {
+      const Point_source<FT>& s = request.sources[i];
+      const Index label = static_cast<Index>(i);
+      if(s.is_vertex()) {
+        m_is_source[s.vertex] = 1;
+        update_distance(s.vertex, FT(0), label);
+      } else {
+        for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, label); });
+      }
     }
 
+    std::size_t pops_until_check = 0;
     for(;;) {
       while(!m_queue.empty()) {
         const std::pair<FT, Index> top = m_queue.top();
         m_queue.pop();
-        if(m_popped[top.second] || top.first > distance[top.second]) continue;
+        if(m_popped[top.second] || top.first > result.distance[top.second]) continue;
         pop_vertex(top.second);
+        if(targeted && m_targets_left == 0 && pops_until_check-- == 0) {
+          std::size_t cost = 0;
+          const FT bound = wavefront_lower_bound(cost);
+          if(targets_are_final(request.stop_vertices, bound)) { stop_at(bound, result); return; }
+          pops_until_check = cost / 16;   // keeps the checks a small fraction of the work
+        }
       }
       if(m_pending_count == 0) break;
       visit_faces_with_pending_windows();
     }
+    finish();
+  }
 
-    stats.peak_live_windows = (std::max)(stats.peak_live_windows, m_arena.peak_live());
+  // Bytes held between propagations (the vectors keep their capacity).
+  std::size_t memory_bytes() const
+  {
+    const std::size_t per_vertex = m_popped.capacity() + m_is_source.capacity() + m_is_target.capacity() +
+                                   m_emitted_sigma.capacity() * sizeof(FT);
+    const std::size_t per_face = m_visited.capacity() + m_visit_epoch.capacity() * sizeof(std::size_t);
+    const std::size_t per_halfedge = m_pending.capacity() * sizeof(Window_list) + m_is_listed_pending.capacity() +
+                                     m_pending_halfedges.capacity() * sizeof(Index);
+    return per_vertex + per_face + per_halfedge + m_arena.memory_bytes() +
+           m_output.capacity() * sizeof(Window) + m_apex.capacity() * sizeof(Apex_visibility<FT>);
   }
 
 private:
@@ -132,12 +189,55 @@ private:
   void pop_vertex(Index v)
   {
     m_popped[v] = 1;
+    if(m_is_target[v]) --m_targets_left;
     ++m_epoch;
     ++m_stats->vertices_popped;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c)
       visit_face(face_of(m_mesh.corners[c]));
     if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
     geodesic_update();
+  }
+
+  void finish()
+  {
+    m_stats->peak_live_windows = (std::max)(m_stats->peak_live_windows, m_arena.peak_live());
+    if(m_record) m_stats->recorded_windows = m_record->size();
+  }
+
+  // ------------------------------------------------------------------
+  // Stopping at targets
+
+  // No distance found from now on can be below this: every future window
+  // descends from a pending one (distances grow along rays), or comes from a
+  // vertex still in the queue.  Between pops nothing else is alive.
+  FT wavefront_lower_bound(std::size_t& cost)
+  {
+    FT bound = m_queue.empty() ? infinity() : m_queue.top().first;
+    std::size_t kept = 0;
+    for(Index h : m_pending_halfedges) {
+      if(m_pending[h].empty()) { m_is_listed_pending[h] = 0; continue; }
+      m_pending_halfedges[kept++] = h;
+      for(Index i = m_pending[h].head; i != null_index; i = m_arena[i].next, ++cost)
+        bound = (std::min)(bound, nearest_distance(m_arena[i]));
+    }
+    cost += m_pending_halfedges.size();
+    m_pending_halfedges.resize(kept);
+    return bound;
+  }
+
+  bool targets_are_final(const std::vector<Index>& targets, const FT& bound) const
+  {
+    for(Index t : targets) if(!((*m_distance)[t] <= bound)) return false;
+    return true;
+  }
+
+  // Distances above the bound may still shrink: they are not reported.
+  void stop_at(const FT& bound, Propagation_result<FT>& result)
+  {
+    result.exact_bound = (std::min)(result.exact_bound, bound);
+    for(std::size_t v = 0; v < result.distance.size(); ++v)
+      if(result.distance[v] > bound) { result.distance[v] = infinity(); result.nearest_source[v] = null_index; }
+    finish();
   }
 
   void visit_face(Index f)
@@ -221,6 +321,37 @@ private:
     }
   }
 
+  // A source at a point of face f sends its distance to the corners and one
+  // window over each edge that does not contain it.  The point is inside
+  // the face last crossed, not on its boundary path, so the windows' keys
+  // are unknown: the full range, which only the pointwise tests use.
+  void emit_point_source_windows(Index f, const std::array<FT, 3>& b, Index source)
+  {
+    for(Index h = 3 * f; h < 3 * f + 3; ++h) {
+      FT x, y;
+      point_in_halfedge_frame(m_mesh, h, b, x, y);
+      const FT L = m_mesh.length[h];
+      const FT to_origin = CGAL::sqrt(x * x + y * y), to_end = CGAL::sqrt((L - x) * (L - x) + y * y);
+      update_distance(m_mesh.origin[h], to_origin, source);
+      const Index target = m_mesh.opposite_halfedge[h];
+      if(b[(h + 2) % 3] == FT(0) || target == null_index || !(L > FT(0))) continue;   // on this edge, or no face beyond
+
+      Window w;
+      w.b0 = FT(0); w.b1 = L;                    // in the frame of target: B -> A
+      w.px = L - x; w.py = -y;
+      w.d0 = to_end; w.d1 = to_origin;
+      w.sigma = FT(0);
+      w.source = source;
+      w.k0 = -infinity(); w.k1 = infinity();
+      w.exact0 = w.exact1 = false;
+      if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
+      ++m_stats->windows_from_pseudo_sources;
+      m_output.clear();
+      m_output.push_back(w);
+      deliver(target, Side::left);
+    }
+  }
+
   // ------------------------------------------------------------------
   // Window list propagation across one face (Rules 1 and 2)
 
@@ -230,6 +361,8 @@ private:
     const Index vc = m_mesh.origin[hp];
     const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
     m_secondary = m_visit_epoch[face_of(h)] != m_epoch;
+    if(m_record)
+      for(Index i = list.head; i != null_index; i = m_arena[i].next) m_record->add(h, m_arena[i]);
 
     // Rule 1: the list's distance to C and its separating point.
     m_visibility.clear();
@@ -393,12 +526,12 @@ private:
 
   // Distances only grow along a window's rays: one whose nearest point is
   // beyond the radius reaches nothing within it.
-  bool is_beyond_maximum_distance(const Window& w) const
+  static FT nearest_distance(const Window& w)
   {
-    const FT nearest = (w.px >= w.b0 && w.px <= w.b1) ? w.sigma - w.py
-                                                      : (std::min)(w.distance_at_b0(), w.distance_at_b1());
-    return nearest > m_maximum_distance;
+    return (w.px >= w.b0 && w.px <= w.b1) ? w.sigma - w.py : (std::min)(w.distance_at_b0(), w.distance_at_b1());
   }
+
+  bool is_beyond_maximum_distance(const Window& w) const { return nearest_distance(w) > m_maximum_distance; }
 
   // Rule 2: compare the new window with the last one kept, and go back
   // while the last one is removed.
@@ -438,7 +571,12 @@ private:
       return;
     }
     Window_list& waiting = m_pending[target];
-    if(waiting.empty()) { waiting = incoming; ++m_pending_count; return; }
+    if(waiting.empty()) {
+      waiting = incoming;
+      ++m_pending_count;
+      if(!m_is_listed_pending[target]) { m_is_listed_pending[target] = 1; m_pending_halfedges.push_back(target); }
+      return;
+    }
     if(side == Side::left) { merge(incoming, waiting); waiting = incoming; }
     else merge(waiting, incoming);
   }
@@ -483,6 +621,7 @@ private:
   std::vector<Index>* m_nearest_source = nullptr;
   FT m_maximum_distance = infinity();
   Statistics* m_stats = nullptr;
+  Recorded_windows<FT>* m_record = nullptr;
 
   std::vector<unsigned char> m_popped, m_is_source, m_visited;
   std::vector<std::size_t> m_visit_epoch;   // the pop that added each face to the traversed area
@@ -491,6 +630,10 @@ private:
   std::vector<FT> m_emitted_sigma;
   std::vector<Window_list> m_pending;
   std::size_t m_pending_count = 0;
+  std::vector<unsigned char> m_is_listed_pending;   // halfedges in m_pending_halfedges
+  std::vector<Index> m_pending_halfedges;          // a superset of those with pending windows
+  std::vector<unsigned char> m_is_target;
+  std::size_t m_targets_left = 0;                  // stop vertices not popped yet
   Window_arena<FT> m_arena;
   Vertex_queue m_queue;   // ties broken by vertex index: equal distances never collide
   std::deque<std::pair<Index, Window_list> > m_geodesic_update;

@@ -129,7 +129,10 @@ public:
   }
 
   std::size_t peak_live() const { return m_peak_live; }
-  std::size_t capacity() const { return m_windows.capacity(); }
+  std::size_t memory_bytes() const
+  {
+    return m_windows.capacity() * sizeof(Window) + m_free.capacity() * sizeof(Index);
+  }
 
   // Forgets every window but keeps the storage for the next propagation.
   void clear()
