@@ -49,7 +49,8 @@ void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap 
                                  get_const_property_map(vertex_point, tm)),
     Traits(CGAL::parameters::choose_parameter<Kernel>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits))));
   geodesic.add_sources(sources);
-  geodesic.propagate(np);
+  // Only vertex distances are asked for: the windows need not be kept.
+  geodesic.propagate(Named_function_parameters<bool, internal_np::record_windows_t, CGAL_NP_CLASS>(false, np));
   geodesic.fill_vertex_distances(vdm);
 }
 

@@ -1,0 +1,126 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// Backtracing a shortest path (Surazhsky et al. 2005, Section 3.5) from the
+// exact distance field: at the current point, the witness of its distance
+// (Surface_distance_field.h) says where the path comes from -- straight
+// back through an edge, from a corner, or from a source in the face -- and
+// the walk moves there.  Each step follows a term equal to the distance, so
+// the concatenated path has exactly that length.
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_SHORTEST_PATH_BACKTRACING_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_SHORTEST_PATH_BACKTRACING_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
+
+#include <array>
+#include <stdexcept>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+// One place the path passes, walking from the query point to the source.
+template <class FT>
+struct Path_event
+{
+  enum class Kind { edge_crossing, vertex, source_in_face };
+  Kind kind;
+  Index halfedge = null_index;   // edge_crossing: at (1 - t) origin + t end of this halfedge,
+  FT t = FT(0);                  //   which belongs to the face the path leaves
+  Index vertex = null_index;     // vertex
+  Index face = null_index;       // source_in_face: the source at these
+  std::array<FT, 3> barycentric{};   //   barycentric coordinates of the face
+};
+
+// A crossing this close to an end of the edge passes through the vertex.
+inline double relative_vertex_snapping_tolerance() { return 1e-12; }
+
+// Calls emit(event) for each event of the shortest path from b in f to the
+// nearest source, the last being the source; returns false (no event) if
+// no source is reachable within the exact bound.  Throws if the walk does
+// not reach a source in a number of steps no shortest path needs.
+template <class FT, class Emit>
+bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, std::array<FT, 3> b, Emit emit)
+{
+  typedef Distance_witness<FT> Witness;
+  typedef Path_event<FT> Event;
+  const Compact_triangle_mesh<FT>& mesh = field.mesh();
+
+  Index v = null_index;   // the walk is at vertex v, or at b in f
+  for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) v = mesh.origin[3 * f + k];
+  const FT start = v != null_index ? field.vertex_distance(v) : field.best_in_face(f, b).value;
+  if(!field.is_exact(start)) return false;
+  if(start == FT(0)) return true;   // at a source: the path is the point itself
+
+  Index excluded = null_index;   // the halfedge the walk just crossed, seen from the new face
+  const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;
+  for(std::size_t step = 0; step < max_steps; ++step) {
+    Witness w;
+    if(v != null_index) {
+      if(field.is_vertex_source(v) && field.vertex_distance(v) == FT(0)) return true;
+      w = field.best_at_vertex(v, f);
+    } else {
+      w = field.best_in_face(f, b, excluded);
+    }
+    switch(w.kind) {
+    case Witness::Kind::none:
+      throw std::runtime_error("Surface_mesh_vtp_geodesic: a shortest path could not be traced back");
+    case Witness::Kind::source: {
+      Event e{Event::Kind::source_in_face};
+      e.face = f;
+      e.barycentric = w.source_barycentric;
+      emit(e);
+      return true;
+    }
+    case Witness::Kind::corner: {
+      v = mesh.origin[w.halfedge];
+      Event e{Event::Kind::vertex};
+      e.vertex = v;
+      emit(e);
+      break;
+    }
+    case Witness::Kind::window: {
+      const Index h = w.halfedge;
+      const FT L = mesh.length[h];
+      const FT tolerance = FT(relative_vertex_snapping_tolerance()) * L;
+      if(!(w.crossing > tolerance) || !(w.crossing < L - tolerance)) {
+        v = mesh.origin[w.crossing > tolerance ? next_halfedge(h) : h];
+        Event e{Event::Kind::vertex};
+        e.vertex = v;
+        emit(e);
+        break;
+      }
+      const FT t = w.crossing / L;
+      Event e{Event::Kind::edge_crossing};
+      e.halfedge = h;
+      e.t = t;
+      emit(e);
+      // Continue in the face the window came from, at the same point.
+      const Index o = mesh.opposite_halfedge[h];
+      if(o == null_index)
+        throw std::runtime_error("Surface_mesh_vtp_geodesic: a window entered a face through a border edge");
+      f = face_of(o);
+      const int j = o % 3;   // o runs from the end of h to its origin
+      b[j] = t;
+      b[(j + 1) % 3] = FT(1) - t;
+      b[(j + 2) % 3] = FT(0);
+      excluded = o;
+      v = null_index;
+      break;
+    }
+    }
+  }
+  throw std::runtime_error("Surface_mesh_vtp_geodesic: tracing a shortest path did not reach a source");
+}
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_SHORTEST_PATH_BACKTRACING_H

@@ -1,0 +1,195 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// The exact distance at any point of the surface, after a propagation.
+//
+// A shortest path to a point X of face f arrives either through an edge of
+// f, carried by a window that entered f there, or from a corner of f, or
+// from a source inside f.  So the distance at X is the minimum of
+//   - over the windows recorded on the halfedges of f: the shortest path
+//     through the window's interval, sigma + |q c| + |c X| with c the point
+//     of [b0, b1] nearest to the line from the source q to X (c is where
+//     that line crosses the edge when it crosses the interval, and then the
+//     value is the window's own sigma + |q X|);
+//   - over the corners v: D(v) + |v X|;
+//   - over the sources in f: |s X|.
+// Every term is the length of a path on the surface, so the minimum is never
+// too short; pruning removed only rays that are not shortest beyond the
+// edge, so it is not too long either.  Taking c on the interval rather than
+// testing visibility closes the rounding-level gaps between adjacent windows.
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_SURFACE_DISTANCE_FIELD_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_SURFACE_DISTANCE_FIELD_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Vertex_sorted_propagation.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+// The term of the minimum that gives the distance at a point, i.e. where a
+// shortest path to that point comes from.
+template <class FT>
+struct Distance_witness
+{
+  enum class Kind { none, window, corner, source };
+  Kind kind = Kind::none;
+  FT value = std::numeric_limits<FT>::infinity();
+  Index halfedge = null_index;   // window: the halfedge it entered through; corner: 3f+k, k the corner
+  FT crossing = FT(0);           // window: where the path crosses that halfedge, from its origin
+  Index source = null_index;     // the source the path comes from
+  std::array<FT, 3> source_barycentric{};   // kind == source: the source point in the face
+};
+
+template <class FT>
+class Surface_distance_field
+{
+  typedef Compact_triangle_mesh<FT> Mesh;
+  typedef Distance_witness<FT> Witness;
+  typedef std::array<FT, 3> Barycentric;
+
+public:
+  Surface_distance_field(const Mesh& mesh, const Propagation_result<FT>& result,
+                         const std::vector<Point_source<FT> >& sources)
+    : m_mesh(mesh), m_result(result), m_is_vertex_source(mesh.number_of_vertices, 0)
+  {
+    for(std::size_t i = 0; i < sources.size(); ++i) {
+      if(sources[i].is_vertex()) { m_is_vertex_source[sources[i].vertex] = 1; continue; }
+      for_each_face_of(mesh, sources[i], [&](Index f, const Barycentric& b) {
+        m_face_sources.push_back(std::make_tuple(f, static_cast<Index>(i), b));
+      });
+    }
+    std::sort(m_face_sources.begin(), m_face_sources.end(),
+              [](const Face_source& a, const Face_source& b) { return std::get<0>(a) < std::get<0>(b); });
+  }
+
+  const Mesh& mesh() const { return m_mesh; }
+  const FT& vertex_distance(Index v) const { return m_result.distance[v]; }
+  bool is_vertex_source(Index v) const { return m_is_vertex_source[v] != 0; }
+  const FT& exact_bound() const { return m_result.exact_bound; }
+
+  // A finite distance within the bound of a bounded or targeted propagation.
+  bool is_exact(const FT& d) const { return d < std::numeric_limits<FT>::infinity() && d <= exact_bound(); }
+
+  // The distance at b in f, or +infinity where it is not known to be exact.
+  FT distance(Index f, const Barycentric& b) const
+  {
+    const FT d = best_in_face(f, b).value;
+    return is_exact(d) ? d : std::numeric_limits<FT>::infinity();
+  }
+
+  // The smallest term at b in f, skipping the windows recorded on
+  // `excluded_halfedge` and the corner `excluded_vertex`.  With
+  // `at_corner`, b is that corner and windows on the halfedges through it
+  // are skipped: their paths to it run along the halfedge and reach it from
+  // the face beyond, which is searched in its turn.
+  Witness best_in_face(Index f, const Barycentric& b, Index excluded_halfedge = null_index,
+                       Index excluded_vertex = null_index, bool at_corner = false) const
+  {
+    Witness best;
+    FT x[3], y[3];
+    for(int i = 0; i < 3; ++i) point_in_halfedge_frame(m_mesh, 3 * f + i, b, x[i], y[i]);
+    for(int i = 0; i < 3; ++i) {
+      const Index h = 3 * f + i, v = m_mesh.origin[h];
+      if(v != excluded_vertex) {
+        const FT d = m_result.distance[v] + CGAL::sqrt(x[i] * x[i] + y[i] * y[i]);
+        if(d < best.value) { best = Witness(); best.kind = Witness::Kind::corner; best.value = d; best.halfedge = h; best.source = m_result.nearest_source[v]; }
+      }
+      const bool through_corner = at_corner && (v == excluded_vertex || m_mesh.origin[next_halfedge(h)] == excluded_vertex);
+      if(h == excluded_halfedge || through_corner) continue;
+      m_result.windows.for_each(h, [&](const Recorded_window<FT>& r) {
+        FT c;
+        const FT d = through_window(r, x[i], y[i], c);
+        if(d < best.value) { best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source; }
+      });
+    }
+    const auto range = std::equal_range(m_face_sources.begin(), m_face_sources.end(),
+                                        Face_source(f, null_index, Barycentric()), face_order);
+    for(auto it = range.first; it != range.second; ++it) {
+      FT sx, sy;
+      point_in_halfedge_frame(m_mesh, 3 * f, std::get<2>(*it), sx, sy);
+      const FT dx = sx - x[0], dy = sy - y[0];
+      const FT d = CGAL::sqrt(dx * dx + dy * dy);
+      if(d < best.value) { best = Witness(); best.kind = Witness::Kind::source; best.value = d; best.source = std::get<1>(*it); best.source_barycentric = std::get<2>(*it); }
+    }
+    return best;
+  }
+
+  // Where the distance of vertex v comes from: the smallest term at v over
+  // its faces, v itself excluded.
+  Witness best_at_vertex(Index v, Index& face) const
+  {
+    Witness best;
+    for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
+      const Index h = m_mesh.corners[c], f = face_of(h);
+      Barycentric b{};
+      b[h % 3] = FT(1);
+      const Witness w = best_in_face(f, b, null_index, v, true);
+      if(w.value < best.value) { best = w; face = f; }
+    }
+    return best;
+  }
+
+  // The shortest path from the source of r through its interval to (x, y),
+  // y >= 0 in the frame of r's halfedge; c is where it crosses the halfedge.
+  static FT through_window(const Recorded_window<FT>& r, const FT& x, const FT& y, FT& c)
+  {
+    if(r.py < FT(0)) {
+      const FT t = r.px + (x - r.px) * (-r.py) / (y - r.py);
+      if(t > r.b0 && t < r.b1) {
+        c = t;
+        const FT dx = x - r.px, dy = y - r.py;
+        return r.sigma + CGAL::sqrt(dx * dx + dy * dy);
+      }
+      c = t <= r.b0 ? r.b0 : r.b1;
+      return via(r, c, x, y);
+    }
+    // A pencil along the edge's line (next to zero-area faces): the path
+    // length is convex in c, the minimum is at one of these.
+    const FT candidates[] = { r.b0, r.b1, (std::min)((std::max)(r.px, r.b0), r.b1),
+                              (std::min)((std::max)(x, r.b0), r.b1) };
+    FT best = std::numeric_limits<FT>::infinity();
+    for(const FT& k : candidates) {
+      const FT d = via(r, k, x, y);
+      if(d < best) { best = d; c = k; }
+    }
+    return best;
+  }
+
+private:
+  typedef std::tuple<Index, Index, Barycentric> Face_source;   // face, source, point in the face
+
+  static bool face_order(const Face_source& a, const Face_source& b) { return std::get<0>(a) < std::get<0>(b); }
+
+  static FT via(const Recorded_window<FT>& r, const FT& c, const FT& x, const FT& y)
+  {
+    const FT qx = c - r.px, dx = x - c;
+    return r.sigma + CGAL::sqrt(qx * qx + r.py * r.py) + CGAL::sqrt(dx * dx + y * y);
+  }
+
+  const Mesh& m_mesh;
+  const Propagation_result<FT>& m_result;
+  std::vector<unsigned char> m_is_vertex_source;
+  std::vector<Face_source> m_face_sources;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_SURFACE_DISTANCE_FIELD_H
