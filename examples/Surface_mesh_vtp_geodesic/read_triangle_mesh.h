@@ -20,7 +20,10 @@ namespace Smvg_example {
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 
-inline bool read_triangle_mesh(const std::string& path, Mesh& mesh, std::string& error)
+// Face i of `mesh` is the i-th face of the file, and `polygons` (if given)
+// receives the file's faces: their vertex order is the file's.
+inline bool read_triangle_mesh(const std::string& path, Mesh& mesh, std::string& error,
+                               std::vector<std::vector<std::size_t> >* file_faces = nullptr)
 {
   if(!std::ifstream(path)) { error = "cannot open " + path; return false; }
   std::vector<Kernel::Point_3> points;
@@ -39,6 +42,7 @@ inline bool read_triangle_mesh(const std::string& path, Mesh& mesh, std::string&
     return false;
   }
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if(file_faces) file_faces->swap(polygons);
   return true;
 }
 
