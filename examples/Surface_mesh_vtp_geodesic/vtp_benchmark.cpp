@@ -5,8 +5,11 @@
 //
 //   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K]
 //
-// --sources K adds a second table for K sources (V and K-1 vertices spread
-// over the index range), this package against Surface_mesh_shortest_path.
+// Besides the default propagation (which keeps the windows for surface
+// queries) it times one that keeps only vertex distances, and one stopped
+// at a single target vertex at the median distance (`stop_vertices`).
+// A second table compares K sources (default 10: V and K-1 vertices spread
+// over the index range; 0 or 1 skips it) with Surface_mesh_shortest_path.
 
 #include "read_triangle_mesh.h"
 
@@ -38,23 +41,54 @@ struct Run
 {
   double time_s = 1e300;
   std::vector<double> distance;
+  CGAL::Surface_mesh_vtp_geodesics_3::Statistics stats;
+  std::size_t memory_bytes = 0;
 };
 
+double max_difference(const std::vector<double>& a, const std::vector<double>& b, std::size_t& mismatched);
+
+// How the VTP runs of the benchmark propagate.
+enum class Vtp_mode { full, vertex_distances_only, stop_at_target };
+
 Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int repeat,
-            CGAL::Surface_mesh_vtp_geodesics_3::Statistics& stats)
+            Vtp_mode mode = Vtp_mode::full, vertex_descriptor target = vertex_descriptor())
 {
+  namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
   Run r;
   for(int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(mesh);
     geodesic.add_sources(sources);
-    geodesic.propagate();
+    const vertex_descriptor targets[] = { target };
+    if(mode == Vtp_mode::full) geodesic.propagate();
+    else if(mode == Vtp_mode::vertex_distances_only) geodesic.propagate(vtp::record_windows(false));
+    else geodesic.propagate(vtp::stop_vertices(targets).record_windows(false));
     r.time_s = (std::min)(r.time_s, seconds(start));
-    stats = geodesic.statistics();
+    r.stats = geodesic.statistics();
+    r.memory_bytes = geodesic.memory_bytes();
     r.distance.clear();
     for(vertex_descriptor v : vertices(mesh)) r.distance.push_back(geodesic.distance(v));
   }
   return r;
+}
+
+// The vertex whose distance is the median of the finite ones.
+vertex_descriptor median_vertex(const std::vector<double>& distance)
+{
+  std::vector<std::pair<double, std::size_t> > finite;
+  for(std::size_t i = 0; i < distance.size(); ++i)
+    if(std::isfinite(distance[i])) finite.push_back(std::make_pair(distance[i], i));
+  std::nth_element(finite.begin(), finite.begin() + finite.size() / 2, finite.end());
+  return vertex_descriptor(static_cast<Mesh::size_type>(finite[finite.size() / 2].second));
+}
+
+void print_vtp_row(const char* name, const Run& r, double base, const Run* reference, double diagonal)
+{
+  std::size_t mismatched = 0;
+  const double err = reference ? max_difference(r.distance, reference->distance, mismatched) / diagonal : 0;
+  std::printf("%-34s %10.4f %12.2f %12zu %14zu %10zu %10.1f %16.3g%s\n", name, r.time_s, base / r.time_s,
+              r.stats.peak_live_windows, r.stats.windows_propagated, r.stats.vertices_popped,
+              r.memory_bytes / 1048576.0, err, mismatched ? " (reachability differs!)" : "");
 }
 
 Run run_smsp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int repeat)
@@ -114,13 +148,13 @@ int main(int argc, char** argv)
   long long source = 0;
   int repeat = 1;
   bool smsp = true;
-  int source_count = 0;
+  int source_count = 10;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--source" && i + 1 < argc) source = std::atoll(argv[++i]);
     else if(a == "--repeat" && i + 1 < argc) repeat = (std::max)(1, std::atoi(argv[++i]));
     else if(a == "--no-smsp") smsp = false;
-    else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(1, std::atoi(argv[++i]));
+    else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(0, std::atoi(argv[++i]));
     else if(!a.empty() && a[0] != '-' && path.empty()) path = a;
     else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K]\n"; return 1; }
   }
@@ -135,43 +169,55 @@ int main(int argc, char** argv)
   const double diagonal = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
                                     CGAL::square(bb.zmax() - bb.zmin()));
 
-  CGAL::Surface_mesh_vtp_geodesics_3::Statistics stats;
-  const Run vtp = run_vtp(mesh, std::vector<vertex_descriptor>(1, s), repeat, stats);
+  const std::vector<vertex_descriptor> single(1, s);
+  const Run vtp = run_vtp(mesh, single, repeat);
+  const Run lean = run_vtp(mesh, single, repeat, Vtp_mode::vertex_distances_only);
+  const vertex_descriptor target = median_vertex(vtp.distance);
+  Run targeted = run_vtp(mesh, single, repeat, Vtp_mode::stop_at_target, target);
   const Run heat = run_heat(mesh, s, repeat);
   Run reference;
-  if(smsp) reference = run_smsp(mesh, std::vector<vertex_descriptor>(1, s), repeat);
+  if(smsp) reference = run_smsp(mesh, single, repeat);
 
   std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d, bbox diagonal %.6g\n",
               path.c_str(), static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)),
               source, repeat, diagonal);
-  std::printf("%-28s %10s %12s %12s %14s %16s\n", "method", "time_s", "smsp/method", "peak_windows",
-              "propagations", "max|d-smsp|/diag");
+  std::printf("%-34s %10s %12s %12s %14s %10s %10s %16s\n", "method", "time_s", "smsp/method", "peak_windows",
+              "propagations", "popped", "memory_MB", "max|d-smsp|/diag");
   const double base = smsp ? reference.time_s : vtp.time_s;
+  const Run* ref = smsp ? &reference : nullptr;
+  print_vtp_row("Surface_mesh_vtp_geodesic", vtp, base, ref, diagonal);
+  print_vtp_row("  record_windows(false)", lean, base, ref, diagonal);
+  // Only the target's distance is asked for: compare that one.
+  const double target_distance = targeted.distance[std::size_t(target)];
+  targeted.distance.assign(targeted.distance.size(), std::numeric_limits<double>::infinity());
+  targeted.distance[std::size_t(target)] = target_distance;
+  Run reference_at_target;
+  if(smsp) {
+    reference_at_target.distance.assign(reference.distance.size(), std::numeric_limits<double>::infinity());
+    reference_at_target.distance[std::size_t(target)] = reference.distance[std::size_t(target)];
+  }
+  char targeted_name[64];
+  std::snprintf(targeted_name, sizeof targeted_name, "  stop_vertices(median v%zu)", std::size_t(target));
+  print_vtp_row(targeted_name, targeted, base, smsp ? &reference_at_target : nullptr, diagonal);
   std::size_t mismatched = 0;
-  const double vtp_err = smsp ? max_difference(vtp.distance, reference.distance, mismatched) / diagonal : 0;
-  std::printf("%-28s %10.4f %12.2f %12zu %14zu %16.3g%s\n", "Surface_mesh_vtp_geodesic", vtp.time_s,
-              base / vtp.time_s, stats.peak_live_windows, stats.windows_propagated, vtp_err,
-              mismatched ? " (reachability differs!)" : "");
   if(smsp)
-    std::printf("%-28s %10.4f %12.2f %12s %14s %16s\n", "Surface_mesh_shortest_path", reference.time_s, 1.0, "-", "-", "0");
+    std::printf("%-34s %10.4f %12.2f %12s %14s %10s %10s %16s\n", "Surface_mesh_shortest_path", reference.time_s, 1.0, "-", "-", "-", "-", "0");
   const double heat_err = max_difference(heat.distance, smsp ? reference.distance : vtp.distance, mismatched) / diagonal;
-  std::printf("%-28s %10.4f %12.2f %12s %14s %16.3g%s\n", "Heat_method_3 (direct)", heat.time_s, base / heat.time_s,
-              "-", "-", heat_err, smsp ? "" : " (vs VTP)");
+  std::printf("%-34s %10.4f %12.2f %12s %14s %10s %10s %16.3g%s\n", "Heat_method_3 (direct)", heat.time_s, base / heat.time_s,
+              "-", "-", "-", "-", heat_err, smsp ? "" : " (vs VTP)");
+  std::printf("(full run: %zu vertices popped; stop_vertices popped %zu and propagated %.1f %% of the windows, in %.1f %% of the time)\n",
+              vtp.stats.vertices_popped, targeted.stats.vertices_popped,
+              100.0 * targeted.stats.windows_propagated / vtp.stats.windows_propagated, 100.0 * targeted.time_s / vtp.time_s);
 
-  if(source_count > 1) {
+  if(source_count > 1 && smsp) {
     std::vector<vertex_descriptor> sources(1, s);
     for(int k = 1; k < source_count; ++k)
       sources.push_back(vertex_descriptor(static_cast<Mesh::size_type>((std::size_t(s) + k * num_vertices(mesh) / source_count) % num_vertices(mesh))));
-    CGAL::Surface_mesh_vtp_geodesics_3::Statistics multi_stats;
-    const Run vtp_multi = run_vtp(mesh, sources, repeat, multi_stats);
+    const Run vtp_multi = run_vtp(mesh, sources, repeat);
     const Run smsp_multi = run_smsp(mesh, sources, repeat);
-    std::size_t mismatched_multi = 0;
-    const double err = max_difference(vtp_multi.distance, smsp_multi.distance, mismatched_multi) / diagonal;
     std::printf("\n%d sources:\n", source_count);
-    std::printf("%-28s %10.4f %12.2f %12zu %14zu %16.3g%s\n", "Surface_mesh_vtp_geodesic", vtp_multi.time_s,
-                smsp_multi.time_s / vtp_multi.time_s, multi_stats.peak_live_windows, multi_stats.windows_propagated, err,
-                mismatched_multi ? " (reachability differs!)" : "");
-    std::printf("%-28s %10.4f %12.2f %12s %14s %16s\n", "Surface_mesh_shortest_path", smsp_multi.time_s, 1.0, "-", "-", "0");
+    print_vtp_row("Surface_mesh_vtp_geodesic", vtp_multi, smsp_multi.time_s, &smsp_multi, diagonal);
+    std::printf("%-34s %10.4f %12.2f %12s %14s %10s %10s %16s\n", "Surface_mesh_shortest_path", smsp_multi.time_s, 1.0, "-", "-", "-", "-", "0");
   }
   return 0;
 }
