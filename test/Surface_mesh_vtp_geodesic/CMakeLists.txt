@@ -25,13 +25,21 @@ endfunction()
 
 smvg_add_gtest(test_against_smsp unit)
 smvg_add_gtest(test_analytic_metamorphic unit)
+smvg_add_gtest(test_surface_queries unit)
+if(TARGET vtp_geodesic_distances)
+  # Its PLY, path and isoline files are read back with CGAL's readers.
+  target_compile_definitions(test_surface_queries PRIVATE SMVG_CLI_TOOL="$<TARGET_FILE:vtp_geodesic_distances>")
+  add_dependencies(test_surface_queries vtp_geodesic_distances)
+endif()
 smvg_add_gtest(test_extended_sweep extended)
 
 # The command-line tool: bad input must give one line on stderr, a non-zero
 # exit and no output file; a good run one distance per vertex.
 if(TARGET vtp_geodesic_distances)
   foreach(case missing_file non_triangle non_manifold source_out_of_range source_negative
-                 good_run good_run_stdout good_run_cgal_mesh)
+                 face_out_of_range barycentric_negative barycentric_sum edge_out_of_range
+                 edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output
+                 good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets)
     add_test(NAME cli_${case}
       COMMAND ${CMAKE_COMMAND}
         -DTOOL=$<TARGET_FILE:vtp_geodesic_distances>

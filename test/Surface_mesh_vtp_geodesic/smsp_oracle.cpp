@@ -53,4 +53,25 @@ std::vector<double> smsp_exact_kernel_distances(const Mesh& m, vertex_descriptor
   return d;
 }
 
+Smsp_answers smsp_answers(const Mesh& m, const std::vector<vertex_descriptor>& vertex_sources,
+                          const std::vector<Location>& point_sources, const std::vector<Location>& queries)
+{
+  typedef CGAL::Surface_mesh_shortest_path_traits<K, Mesh> Traits;
+  typedef CGAL::Surface_mesh_shortest_path<Traits> Shortest_path;
+  Shortest_path sp(m);
+  for(vertex_descriptor v : vertex_sources) sp.add_source_point(v);
+  for(const Location& l : point_sources) sp.add_source_point(l.first, l.second);
+  sp.build_sequence_tree();
+  Smsp_answers a;
+  for(vertex_descriptor v : vertices(m)) {
+    const double x = is_isolated_vertex(v, m) ? -1 : CGAL::to_double(sp.shortest_distance_to_source_points(v).first);
+    a.vertex_distance.push_back(x < 0 ? inf : x);
+  }
+  for(const Location& l : queries) {
+    const double x = CGAL::to_double(sp.shortest_distance_to_source_points(l.first, l.second).first);
+    a.query_distance.push_back(x < 0 ? inf : x);
+  }
+  return a;
+}
+
 } // namespace vtp_test

@@ -184,6 +184,20 @@ std::vector<double> smsp_distances(const Mesh& m, vertex_descriptor source);
 /// small meshes where SMSP with Epick is known to be wrong (oblong.off).
 std::vector<double> smsp_exact_kernel_distances(const Mesh& m, vertex_descriptor source);
 
+/// A point of a face, as Polygon_mesh_processing and both packages take it.
+typedef std::pair<Mesh::Face_index, std::array<double, 3> > Location;
+
+/// Surface_mesh_shortest_path from vertex and surface-point sources: the
+/// distances at every vertex, at `queries`, and the lengths of its own
+/// shortest paths to `queries` (to check it against itself).
+struct Smsp_answers
+{
+  std::vector<double> vertex_distance;
+  std::vector<double> query_distance;
+};
+Smsp_answers smsp_answers(const Mesh& m, const std::vector<vertex_descriptor>& vertex_sources,
+                          const std::vector<Location>& point_sources, const std::vector<Location>& queries);
+
 /// Dijkstra along the edges: an upper bound of the geodesic distance.
 template <class PolygonMesh>
 std::vector<double> dijkstra_distances(const PolygonMesh& pm,
