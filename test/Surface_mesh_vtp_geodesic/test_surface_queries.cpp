@@ -297,6 +297,35 @@ INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Surface_queries,
                          ::testing::Values("elephant.off", "mushroom.off", "cow.off", "b9_mesh.off"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return sanitize_test_name(i.param); });
 
+// degtri_sliding.off is flat, with three zero-area faces in a row.  A point
+// of a zero-area face lies on edges of the faces around: paths from and to
+// it leave through those (found by the data set sweep: up to 0.3 too long).
+TEST(Zero_area_faces, sources_and_queries_in_zero_area_faces)
+{
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh("degtri_sliding.off");
+  ASSERT_TRUE(m);
+  const double tolerance = 1e-12 * bbox_diagonal(*m);
+  const std::vector<Location> queries = random_locations(*m, 100, 42);
+  for(const Location& source : {Location(face_descriptor(5), {{0.3, 0.2, 0.5}}),    // a zero-area face
+                                Location(face_descriptor(6), {{0.2, 0.3, 0.5}})}) {  // a regular one
+    Geodesic g(*m);
+    g.add_source(source);
+    g.propagate();
+    const Smsp_answers smsp = smsp_answers(*m, {}, {source}, queries);
+    EXPECT_TRUE(distances_match(vertex_distances(g, *m), smsp.vertex_distance, tolerance));
+    std::vector<double> at_queries;
+    for(const Location& q : queries) {
+      at_queries.push_back(g.distance(q));
+      // The mesh is flat and the paths straight.
+      EXPECT_NEAR(g.distance(q), std::sqrt(CGAL::squared_distance(g.point(q), g.point(source))), tolerance);
+      std::vector<Point_3> path;
+      g.shortest_path_points_to_source_points(q, std::back_inserter(path));
+      EXPECT_NEAR(length(path), g.distance(q), tolerance);
+    }
+    EXPECT_TRUE(values_match(at_queries, smsp.query_distance, tolerance));
+  }
+}
+
 // --------------------------------------------------------------------------
 // Snapping and bad locations
 

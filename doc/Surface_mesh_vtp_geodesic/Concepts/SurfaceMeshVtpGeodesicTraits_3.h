@@ -66,6 +66,10 @@ public:
   /// - `Kernel::Compute_squared_length_3`
   typedef unspecified_type Compute_triangle_layout_2;
 
+  /// Kernel functor constructing the points of locations, paths and isolines
+  /// (`Kernel::Construct_barycenter_3`).
+  typedef unspecified_type Construct_barycenter_3;
+
 /// @}
 
 /// \name Tolerances
@@ -88,6 +92,11 @@ public:
   /// a saddle vertex and hence a pseudo-source.
   /// Default model: `1e-10`.
   double relative_saddle_angle_tolerance() const;
+
+  /// A barycentric coordinate of a source or query location below this is set to 0:
+  /// the point then lies on an edge, or is a vertex.
+  /// Default model: `1e-12`.
+  double barycentric_snapping_tolerance() const;
 
 /// @}
 

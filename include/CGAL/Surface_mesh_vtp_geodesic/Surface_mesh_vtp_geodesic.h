@@ -275,7 +275,9 @@ public:
   {
     const Point_source p = query_point(location);
     if(p.is_vertex()) return label(m_result.nearest_source[p.vertex]);
-    const auto w = field().best_in_face(p.face, p.barycentric);
+    internal_index f = p.face;
+    Barycentric_coordinates b = p.barycentric;
+    const auto w = field().best_at_point(f, b);
     return field().is_exact(w.value) ? label(w.source) : std::size_t(-1);
   }
 

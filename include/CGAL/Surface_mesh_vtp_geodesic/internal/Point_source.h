@@ -18,6 +18,8 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
@@ -78,27 +80,6 @@ Point_source<FT> make_point_source(const Compact_triangle_mesh<FT>& mesh, Index 
   return s;
 }
 
-// Calls fn(face, barycentric) for the face of a point source and, for a
-// point on an interior edge, the face across that edge.
-template <class FT, class Function>
-void for_each_face_of(const Compact_triangle_mesh<FT>& mesh, const Point_source<FT>& s, Function fn)
-{
-  if(s.is_vertex()) return;
-  fn(s.face, s.barycentric);
-  for(int i = 0; i < 3; ++i) {
-    if(s.barycentric[(i + 2) % 3] != FT(0)) continue;   // on edge i: corners i and i+1 only
-    const Index t = mesh.opposite_halfedge[3 * s.face + i];
-    if(t == null_index) return;
-    const Index g = face_of(t), j = t % 3;              // t runs from corner i+1 to corner i
-    std::array<FT, 3> bg;
-    bg[j] = s.barycentric[(i + 1) % 3];
-    bg[(j + 1) % 3] = s.barycentric[i];
-    bg[(j + 2) % 3] = FT(0);
-    fn(g, bg);
-    return;
-  }
-}
-
 // A point of face f in the frame of its halfedge h = 3f + i: corner i at
 // the origin, corner i+1 at (length, 0), corner i+2 at the apex.
 template <class FT>
@@ -110,6 +91,58 @@ void point_in_halfedge_frame(const Compact_triangle_mesh<FT>& mesh, Index h,
   const FT& bc = b[(i + 2) % 3];
   x = bb * mesh.length[h] + bc * mesh.apex_x[h];
   y = bc * mesh.apex_y[h];
+}
+
+template <class FT>
+bool is_zero_area_face(const Compact_triangle_mesh<FT>& mesh, Index f) { return !(mesh.apex_y[3 * f] > FT(0)); }
+
+// Calls fn(face, barycentric) for every face a point of face f lies in: f,
+// the face across the edge it lies on, and, where a face has zero area (its
+// points lie on its edges' common line), the faces across each edge whose
+// segment holds the point, on through zero-area faces.  A path from or to
+// the point may leave through any of them.
+template <class FT, class Function>
+void for_each_face_holding(const Compact_triangle_mesh<FT>& mesh, Index f, const std::array<FT, 3>& b, Function fn)
+{
+  std::vector<std::pair<Index, std::array<FT, 3> > > faces(1, std::make_pair(f, b));
+  for(std::size_t k = 0; k < faces.size(); ++k) {
+    const Index g = faces[k].first;
+    const std::array<FT, 3> bg = faces[k].second;
+    fn(g, bg);
+    const bool flat = is_zero_area_face(mesh, g);
+    if(!flat && k > 0) continue;   // entered through the edge holding the point
+    for(int i = 0; i < 3; ++i) {
+      const Index h = 3 * g + i, o = mesh.opposite_halfedge[h];
+      if(o == null_index) continue;
+      FT t;   // the point's parameter along h, if it lies on h
+      if(!flat) {
+        if(bg[(i + 2) % 3] != FT(0)) continue;
+        t = bg[(i + 1) % 3];
+      } else {
+        if(!(mesh.length[h] > FT(0))) continue;
+        FT x, y;
+        point_in_halfedge_frame(mesh, h, bg, x, y);
+        t = x / mesh.length[h];
+        if(t < FT(0) || t > FT(1)) continue;
+      }
+      const Index n = face_of(o);
+      bool seen = false;
+      for(const auto& e : faces) seen = seen || e.first == n;
+      if(seen) continue;
+      const int j = o % 3;   // o runs from the end of h to its origin
+      std::array<FT, 3> bn;
+      bn[j] = t;
+      bn[(j + 1) % 3] = FT(1) - t;
+      bn[(j + 2) % 3] = FT(0);
+      faces.push_back(std::make_pair(n, bn));
+    }
+  }
+}
+
+template <class FT, class Function>
+void for_each_face_of(const Compact_triangle_mesh<FT>& mesh, const Point_source<FT>& s, Function fn)
+{
+  if(!s.is_vertex()) for_each_face_holding(mesh, s.face, s.barycentric, fn);
 }
 
 } // namespace internal

@@ -52,7 +52,8 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, s
 
   Index v = null_index;   // the walk is at vertex v, or at b in f
   for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) v = mesh.origin[3 * f + k];
-  const FT start = v != null_index ? field.vertex_distance(v) : field.best_in_face(f, b).value;
+  // Start in the face the witness lies in (another one for a point of a zero-area face).
+  const FT start = v != null_index ? field.vertex_distance(v) : field.best_at_point(f, b).value;
   if(!field.is_exact(start)) return false;
   if(start == FT(0)) return true;   // at a source: the path is the point itself
 

@@ -85,10 +85,27 @@ public:
   bool is_exact(const FT& d) const { return d < std::numeric_limits<FT>::infinity() && d <= exact_bound(); }
 
   // The distance at b in f, or +infinity where it is not known to be exact.
-  FT distance(Index f, const Barycentric& b) const
+  FT distance(Index f, Barycentric b) const
   {
-    const FT d = best_in_face(f, b).value;
+    const FT d = best_at_point(f, b).value;
     return is_exact(d) ? d : std::numeric_limits<FT>::infinity();
+  }
+
+  // The smallest term over the faces the point lies in: a point of a
+  // zero-area face lies on edges of the faces around, which windows cross.
+  Witness best_at_point(Index& f, Barycentric& b) const
+  {
+    if(!is_zero_area_face(m_mesh, f)) return best_in_face(f, b);
+    Witness best;
+    Index best_face = f;
+    Barycentric best_b = b;
+    for_each_face_holding(m_mesh, f, b, [&](Index g, const Barycentric& bg) {
+      const Witness w = best_in_face(g, bg);
+      if(w.value < best.value) { best = w; best_face = g; best_b = bg; }
+    });
+    f = best_face;
+    b = best_b;
+    return best;
   }
 
   // The smallest term at b in f, skipping the windows recorded on
