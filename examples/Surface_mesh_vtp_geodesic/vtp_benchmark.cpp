@@ -205,9 +205,11 @@ int main(int argc, char** argv)
   const double heat_err = max_difference(heat.distance, smsp ? reference.distance : vtp.distance, mismatched) / diagonal;
   std::printf("%-34s %10.4f %12.2f %12s %14s %10s %10s %16.3g%s\n", "Heat_method_3 (direct)", heat.time_s, base / heat.time_s,
               "-", "-", "-", "-", heat_err, smsp ? "" : " (vs VTP)");
-  std::printf("(full run: %zu vertices popped; stop_vertices popped %zu and propagated %.1f %% of the windows, in %.1f %% of the time)\n",
-              vtp.stats.vertices_popped, targeted.stats.vertices_popped,
-              100.0 * targeted.stats.windows_propagated / vtp.stats.windows_propagated, 100.0 * targeted.time_s / vtp.time_s);
+  // Against the full run with the same settings (no recorded windows).
+  std::printf("(stop_vertices against record_windows(false): %.1f %% of the vertices popped, %.1f %% of the windows "
+              "propagated, %.1f %% of the time)\n",
+              100.0 * targeted.stats.vertices_popped / lean.stats.vertices_popped,
+              100.0 * targeted.stats.windows_propagated / lean.stats.windows_propagated, 100.0 * targeted.time_s / lean.time_s);
 
   if(source_count > 1 && smsp) {
     std::vector<vertex_descriptor> sources(1, s);
