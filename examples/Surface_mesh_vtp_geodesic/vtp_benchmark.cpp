@@ -3,13 +3,15 @@
 // one process, one thread.  Each time includes the method's own
 // preprocessing; the best of --repeat runs is reported.
 //
-//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K]
+//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--variants]
 //
 // Besides the default propagation (which keeps the windows for surface
 // queries) it times one that keeps only vertex distances, and one stopped
 // at a single target vertex at the median distance (`stop_vertices`).
 // A second table compares K sources (default 10: V and K-1 vertices spread
 // over the index range; 0 or 1 skips it) with Surface_mesh_shortest_path.
+// --variants prints instead one row per rule set (pruning_rules.h), vertex
+// distances only, in the layout of Tables 1 and 3 of Qin et al. 2016.
 
 #include "read_triangle_mesh.h"
 
@@ -70,6 +72,35 @@ Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int
     for(vertex_descriptor v : vertices(mesh)) r.distance.push_back(geodesic.distance(v));
   }
   return r;
+}
+
+// One rule set: best time of `repeat` vertex-only runs, and its counters.
+template <class Rules>
+void print_variant(const Mesh& mesh, vertex_descriptor s, int repeat, const std::vector<double>* reference,
+                   double diagonal, double base_time)
+{
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, Rules> Traits;
+  double best = 1e300;
+  CGAL::Surface_mesh_vtp_geodesics_3::Statistics stats;
+  std::size_t memory = 0;
+  std::vector<double> distance;
+  for(int i = 0; i < repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> geodesic(mesh);
+    geodesic.add_source(s);
+    geodesic.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    best = (std::min)(best, seconds(start));
+    stats = geodesic.statistics();
+    memory = geodesic.memory_bytes();
+    distance.clear();
+    for(vertex_descriptor v : vertices(mesh)) distance.push_back(geodesic.distance(v));
+  }
+  std::size_t mismatched = 0;
+  const double err = reference ? max_difference(distance, *reference, mismatched) / diagonal : 0;
+  std::printf("%-16s %10.4f %10.2f %14zu %12zu %10.1f %10zu %10zu %10zu %16.3g%s\n", Rules::name(), best,
+              base_time > 0 ? best / base_time : 1.0, stats.windows_propagated, stats.peak_live_windows,
+              memory / 1048576.0, stats.pruned_rule_1, stats.pruned_rule_2, stats.pruned_rule_3, err,
+              mismatched ? " (reachability differs!)" : "");
 }
 
 // The vertex whose distance is the median of the finite ones.
@@ -149,14 +180,16 @@ int main(int argc, char** argv)
   int repeat = 1;
   bool smsp = true;
   int source_count = 10;
+  bool variants = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--source" && i + 1 < argc) source = std::atoll(argv[++i]);
     else if(a == "--repeat" && i + 1 < argc) repeat = (std::max)(1, std::atoi(argv[++i]));
     else if(a == "--no-smsp") smsp = false;
+    else if(a == "--variants") variants = true;
     else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(0, std::atoi(argv[++i]));
     else if(!a.empty() && a[0] != '-' && path.empty()) path = a;
-    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K]\n"; return 1; }
+    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--variants]\n"; return 1; }
   }
   if(path.empty()) { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp]\n"; return 1; }
 
@@ -170,6 +203,24 @@ int main(int argc, char** argv)
                                     CGAL::square(bb.zmax() - bb.zmin()));
 
   const std::vector<vertex_descriptor> single(1, s);
+  if(variants) {
+    Run reference;
+    if(smsp) reference = run_smsp(mesh, single, repeat);
+    const Run lean = run_vtp(mesh, single, repeat, Vtp_mode::vertex_distances_only);
+    namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
+    std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d, vertex distances only\n", path.c_str(),
+                static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)), source, repeat);
+    std::printf("%-16s %10s %10s %14s %12s %10s %10s %10s %10s %16s\n", "rule set", "time_s", "time/vtp",
+                "propagations", "peak_windows", "memory_MB", "rule_1", "rule_2", "rule_3",
+                smsp ? "max|d-smsp|/diag" : "max|d-vtp|/diag");
+    const std::vector<double>& ref = smsp ? reference.distance : lean.distance;
+    print_variant<vtp::Vtp_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
+    print_variant<vtp::Exhaustive_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
+    print_variant<vtp::Without_rule_1_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
+    print_variant<vtp::Without_rules_2_3_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
+    if(smsp) std::printf("%-16s %10.4f %10.2f\n", "(SMSP)", reference.time_s, reference.time_s / lean.time_s);
+    return 0;
+  }
   const Run vtp = run_vtp(mesh, single, repeat);
   const Run lean = run_vtp(mesh, single, repeat, Vtp_mode::vertex_distances_only);
   const vertex_descriptor target = median_vertex(vtp.distance);

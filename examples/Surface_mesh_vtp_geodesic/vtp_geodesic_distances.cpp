@@ -25,6 +25,7 @@
 //                     unreachable); on standard output if no other output is asked
 // --output-ply FILE   the mesh with properties "distance" (-1 where unreachable),
 //                     "source" (nearest source, -1 where unreachable) and a colour ramp
+// --rules R           the pruning rule set: vtp (default), exhaustive, no-rule-1, no-rules-2-3
 // --stats             one JSON object of counters on standard output
 // Bad input: a one-line message on standard error, a non-zero exit status,
 // and no output file.
@@ -56,13 +57,12 @@ typedef Mesh::Vertex_index vertex_descriptor;
 typedef Mesh::Face_index face_descriptor;
 typedef Mesh::Halfedge_index halfedge_descriptor;
 typedef Smvg_example::Kernel::Point_3 Point_3;
-typedef CGAL::Surface_mesh_vtp_geodesic<Mesh> Geodesic;
-typedef Geodesic::Face_location Face_location;
+typedef CGAL::Polygon_mesh_processing::Face_location<Mesh, double> Face_location;
 
 const char* const usage =
   "usage: vtp_geodesic_distances [MESH] [--source V|f:F:b0,b1,b2|e:H:t]... [--max-distance D]\n"
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
-  "         [--output FILE] [--output-ply FILE] [--stats]\n";
+  "         [--output FILE] [--output-ply FILE] [--rules vtp|exhaustive|no-rule-1|no-rules-2-3] [--stats]\n";
 
 // A source as written on the command line, checked against the mesh later.
 struct Source_argument
@@ -85,6 +85,7 @@ struct Options
   std::string isolines_output;
   std::string output;
   std::string output_ply;
+  std::string rules = "vtp";
   bool stats = false;
 };
 
@@ -139,13 +140,18 @@ Options parse(int argc, char** argv)
     const std::string a = argv[i];
     const bool takes_value = a == "--source" || a == "--output" || a == "--max-distance" || a == "--target" ||
                              a == "--path-to" || a == "--path-output" || a == "--isolines" ||
-                             a == "--isolines-output" || a == "--output-ply";
+                             a == "--isolines-output" || a == "--output-ply" || a == "--rules";
     if(takes_value) {
       if(i + 1 >= argc) fail("option " + a + " needs a value");
       const std::string value = argv[++i];
       if(a == "--source") o.sources.push_back(parse_source(value));
       else if(a == "--output") o.output = value;
       else if(a == "--output-ply") o.output_ply = value;
+      else if(a == "--rules") {
+        if(value != "vtp" && value != "exhaustive" && value != "no-rule-1" && value != "no-rules-2-3")
+          fail("--rules takes vtp, exhaustive, no-rule-1 or no-rules-2-3, not '" + value + "'");
+        o.rules = value;
+      }
       else if(a == "--path-output") o.path_output = value;
       else if(a == "--isolines-output") o.isolines_output = value;
       else if(a == "--target") o.targets.push_back(parse_integer(value, a));
@@ -280,6 +286,7 @@ void ramp(double d, double max_distance, int rgb[3])
   rgb[2] = static_cast<int>(std::lround(255 * (std::min)(1., (std::max)(0., 1 - 2 * x))));
 }
 
+template <class Geodesic>
 void write_ply(std::FILE* out, const Mesh& mesh, const Geodesic& geodesic, double max_distance)
 {
   std::fprintf(out, "ply\nformat ascii 1.0\ncomment exact geodesic distances (Surface_mesh_vtp_geodesic); "
@@ -304,6 +311,7 @@ void write_ply(std::FILE* out, const Mesh& mesh, const Geodesic& geodesic, doubl
   }
 }
 
+template <class Geodesic>
 std::vector<Point_3> path_from(const Geodesic& geodesic, vertex_descriptor v)
 {
   std::vector<Point_3> path;
@@ -311,17 +319,12 @@ std::vector<Point_3> path_from(const Geodesic& geodesic, vertex_descriptor v)
   return path;
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// Everything but reading the mesh, for one rule set.
+template <class PruningRules>
+int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 {
-  const Options options = parse(argc, argv);
-
-  Mesh mesh;
-  std::vector<std::vector<std::size_t> > file_faces;
-  std::string error;
-  if(!Smvg_example::read_triangle_mesh(options.mesh, mesh, error, &file_faces)) fail(error);
-  const Mesh_indices indices(mesh, file_faces);
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules> Traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> Geodesic;
 
   // Everything is checked before any work or output.
   Geodesic geodesic(mesh);
@@ -395,14 +398,14 @@ int main(int argc, char** argv)
   }
 
   if(options.stats) {
-    std::printf("{\"mesh\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
+    std::printf("{\"mesh\": \"%s\", \"rules\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
                 "\"stopped_at_targets\": %s, "
                 "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"propagation_s\": %.6f, "
                 "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
                 "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
                 "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
                 "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
-                options.mesh.c_str(), static_cast<std::size_t>(num_vertices(mesh)),
+                options.mesh.c_str(), PruningRules::name(), static_cast<std::size_t>(num_vertices(mesh)),
                 static_cast<std::size_t>(num_faces(mesh)), geodesic.sources().size(), targets.size(),
                 full_field || targets.empty() ? "false" : "true",
                 s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
@@ -411,4 +414,23 @@ int main(int argc, char** argv)
                 s.pseudo_source_emissions, unreachable, max_distance, geodesic.memory_bytes());
   }
   return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const Options options = parse(argc, argv);
+
+  Mesh mesh;
+  std::vector<std::vector<std::size_t> > file_faces;
+  std::string error;
+  if(!Smvg_example::read_triangle_mesh(options.mesh, mesh, error, &file_faces)) fail(error);
+  const Mesh_indices indices(mesh, file_faces);
+
+  namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
+  if(options.rules == "exhaustive") return run<vtp::Exhaustive_pruning>(options, mesh, indices);
+  if(options.rules == "no-rule-1") return run<vtp::Without_rule_1_pruning>(options, mesh, indices);
+  if(options.rules == "no-rules-2-3") return run<vtp::Without_rules_2_3_pruning>(options, mesh, indices);
+  return run<vtp::Vtp_pruning>(options, mesh, indices);
 }

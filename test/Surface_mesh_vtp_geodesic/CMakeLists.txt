@@ -26,6 +26,7 @@ endfunction()
 smvg_add_gtest(test_against_smsp unit)
 smvg_add_gtest(test_analytic_metamorphic unit)
 smvg_add_gtest(test_surface_queries unit)
+smvg_add_gtest(test_rule_sets unit)
 if(TARGET vtp_geodesic_distances)
   # Its PLY, path and isoline files are read back with CGAL's readers.
   target_compile_definitions(test_surface_queries PRIVATE SMVG_CLI_TOOL="$<TARGET_FILE:vtp_geodesic_distances>")

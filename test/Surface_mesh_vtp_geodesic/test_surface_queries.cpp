@@ -249,6 +249,10 @@ TEST_P(Surface_queries, mixed_sources_are_the_minimum_of_single_sources)
       EXPECT_EQ(label, best) << where;
     }
   };
+  Mesh labelled = *mesh;
+  auto labels = labelled.add_property_map<vertex_descriptor, std::size_t>("v:nearest_source", 0).first;
+  all.fill_nearest_sources(labels);
+  for(vertex_descriptor v : vertices(*mesh)) ASSERT_EQ(labels[v], all.nearest_source(v));
   std::size_t reached = 0;
   for(vertex_descriptor v : vertices(*mesh)) {
     std::vector<double> singles;

@@ -34,8 +34,10 @@ public:
   /// The 3D point type. It must be the value type of the vertex point map.
   typedef unspecified_type Point_3;
 
-  /// The pruning rule set tag. The only one currently provided is
-  /// `CGAL::Surface_mesh_vtp_geodesics_3::Vtp_pruning`.
+  /// The pruning rule set tag, one of `CGAL::Surface_mesh_vtp_geodesics_3::Vtp_pruning`
+  /// (VTP, the default), `Exhaustive_pruning` (VTP-Exhaustive), `Without_rule_1_pruning`
+  /// and `Without_rules_2_3_pruning` (the ablations of the paper's Fig. 12). A tag has
+  /// `static constexpr bool` members `rule_1`, `rules_2_3` and `exhaustive`.
   typedef unspecified_type Pruning_rules;
 
   /// The planar layout of a triangle \f$ ABC \f$ in the frame of its edge \f$ AB \f$:

@@ -104,8 +104,8 @@ public:
   static_assert(std::is_floating_point<FT>::value,
                 "Surface_mesh_vtp_geodesic: the traits' FT must be a floating-point type "
                 "(use Epick or Simple_cartesian<double>)");
-  static_assert(std::is_same<typename Geom_traits::Pruning_rules, Surface_mesh_vtp_geodesics_3::Vtp_pruning>::value,
-                "Surface_mesh_vtp_geodesic: unknown pruning rule set");
+  static_assert(std::is_same<decltype(Geom_traits::Pruning_rules::rule_1), const bool>::value,
+                "Surface_mesh_vtp_geodesic: the traits' Pruning_rules must be a rule set tag of pruning_rules.h");
 
   /// \name Constructors
   /// @{

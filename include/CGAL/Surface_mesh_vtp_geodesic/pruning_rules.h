@@ -1,6 +1,12 @@
 // Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// Rule set tags: the second template parameter of
+// Surface_mesh_vtp_geodesic_traits selects, at compile time, which pruning
+// rules of Qin et al. 2016 the propagation applies.  Every rule is sound on
+// its own, so every rule set gives the same distances; they differ in how
+// many windows they propagate and in time (Table 3 and Fig. 12 of the paper).
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
@@ -13,10 +19,60 @@ namespace Surface_mesh_vtp_geodesics_3 {
 /*!
   \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
   Rule set tag of the VTP algorithm (Qin et al. 2016): Rule 1 (one angle two
-  sides), Rule 2 (window-list propagation with pairwise pruning), Rule 3
-  (prime merge) and checking with vertices.  The default.
+  sides), Rule 2 (window-list propagation with pairwise pruning against the
+  neighbouring windows), Rule 3 (prime merge) and checking with vertices.  The default.
 */
-struct Vtp_pruning {};
+struct Vtp_pruning
+{
+  /// Rule 1: window lists are cut at their separating point
+  static constexpr bool rule_1 = true;
+  /// Rules 2 and 3: pairwise checks inside propagated lists and where lists merge
+  static constexpr bool rules_2_3 = true;
+  /// the pairwise checks compare every pair, not only neighbouring windows
+  static constexpr bool exhaustive = false;
+  static const char* name() { return "vtp"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  VTP-Exhaustive (Qin et al. 2016, Section 6.2): the rules of `Vtp_pruning`, with
+  the pairwise checks run on every pair of windows of a propagated list and on
+  every pair of an incoming and a waiting list where they merge.  Fewer windows,
+  more time.
+*/
+struct Exhaustive_pruning
+{
+  static constexpr bool rule_1 = true;
+  static constexpr bool rules_2_3 = true;
+  static constexpr bool exhaustive = true;
+  static const char* name() { return "exhaustive"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  Ablation of Fig. 12 (Qin et al. 2016): `Vtp_pruning` without Rule 1.  Windows
+  are still split at the apex, each at its own visibility point.
+*/
+struct Without_rule_1_pruning
+{
+  static constexpr bool rule_1 = false;
+  static constexpr bool rules_2_3 = true;
+  static constexpr bool exhaustive = false;
+  static const char* name() { return "no-rule-1"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  Ablation of Fig. 12 (Qin et al. 2016): `Vtp_pruning` without Rules 2 and 3.
+  Rule 1 and checking with vertices remain.
+*/
+struct Without_rules_2_3_pruning
+{
+  static constexpr bool rule_1 = true;
+  static constexpr bool rules_2_3 = false;
+  static constexpr bool exhaustive = false;
+  static const char* name() { return "no-rules-2-3"; }
+};
 
 } // namespace Surface_mesh_vtp_geodesics_3
 } // namespace CGAL

@@ -70,6 +70,7 @@ struct Propagation_result
 template <class FT, class Traits>
 class Vertex_sorted_propagation
 {
+  typedef typename Traits::Pruning_rules Rules;   // compile-time switches, see pruning_rules.h
   typedef internal::Window<FT> Window;
   typedef Compact_triangle_mesh<FT> Mesh;
 
@@ -417,7 +418,7 @@ private:
         const Apex_visibility<FT>& a = m_apex[k++];
         const FT& t = a.t;
         // Windows tied with the best one at C are not cut (see the margin).
-        const bool cut = m_margin.shorter(best, a.distance);
+        const bool cut = Rules::rule_1 && m_margin.shorter(best, a.distance);
         if(left) {
           const FT end = (std::min)(w.b1, t);
           const FT l1 = cut ? (std::min)(end, separating_point) : end;
@@ -537,6 +538,7 @@ private:
   // while the last one is removed.
   void push_checked(Window& n)
   {
+    if(!Rules::rules_2_3) { m_output.push_back(n); return; }
     while(!m_output.empty()) {
       const Pair_outcome r = check_window_pair(m_output.back(), n, m_margin);
       if(r == Pair_outcome::second_removed) { ++m_stats->pruned_rule_2; return; }
@@ -545,8 +547,10 @@ private:
       ++m_stats->pruned_rule_2;
     }
     // Nested windows from different unfoldings of one source leave lists
-    // less coherent than Prop. 4.2 assumes: also check a few earlier ones.
-    const std::size_t first = m_output.size() > pairwise_reach + 1 ? m_output.size() - pairwise_reach - 1 : 0;
+    // less coherent than Prop. 4.2 assumes: also check a few earlier ones
+    // (all of them, for the exhaustive rule set).
+    const std::size_t reach = Rules::exhaustive ? m_output.size() : pairwise_reach;
+    const std::size_t first = m_output.size() > reach + 1 ? m_output.size() - reach - 1 : 0;
     for(std::size_t k = first; k + 1 < m_output.size(); ++k) {
       const Pair_outcome r = check_window_pair(m_output[k], n, m_margin);
       if(r == Pair_outcome::second_removed) { ++m_stats->pruned_rule_2; return; }
@@ -582,9 +586,12 @@ private:
   }
 
   // Appends `r` to `l`, cross-checking the windows that meet at the junction
-  // and going back while one of them is removed.
+  // and going back while one of them is removed (Rule 3), or every pair of
+  // the two lists (exhaustive).
   void merge(Window_list& l, Window_list& r)
   {
+    if(!Rules::rules_2_3) { m_arena.splice_back(l, r); return; }
+    if(Rules::exhaustive) { merge_checking_all_pairs(l, r); return; }
     Index i = l.tail, j = r.head;
     while(i != null_index && j != null_index) {
       const Pair_outcome o = check_window_pair(m_arena[i], m_arena[j], m_margin);
@@ -597,6 +604,23 @@ private:
         const Index p = m_arena[i].prev;
         m_arena.unlink(l, i); m_arena.release(i); i = p;
       }
+    }
+    m_arena.splice_back(l, r);
+  }
+
+  void merge_checking_all_pairs(Window_list& l, Window_list& r)
+  {
+    for(Index j = r.head; j != null_index;) {
+      const Index next_j = m_arena[j].next;
+      bool j_removed = false;
+      for(Index i = l.head; i != null_index && !j_removed;) {
+        const Index next_i = m_arena[i].next;
+        const Pair_outcome o = check_window_pair(m_arena[i], m_arena[j], m_margin);
+        if(o == Pair_outcome::first_removed) { m_arena.unlink(l, i); m_arena.release(i); ++m_stats->pruned_rule_3; }
+        else if(o == Pair_outcome::second_removed) { m_arena.unlink(r, j); m_arena.release(j); ++m_stats->pruned_rule_3; j_removed = true; }
+        i = next_i;
+      }
+      j = next_j;
     }
     m_arena.splice_back(l, r);
   }

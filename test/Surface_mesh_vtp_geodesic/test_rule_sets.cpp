@@ -1,0 +1,102 @@
+// Every rule set (pruning_rules.h) is a complete algorithm: the same exact
+// distances as CGAL's Surface_mesh_shortest_path and as each other, on real
+// meshes (symmetric, with borders, with zero-area faces, several components),
+// from vertex and face sources; and each switch really switches its rules.
+
+#include "vtp_test_meshes.h"
+
+namespace {
+
+using namespace vtp_test;
+namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
+
+template <class Rules>
+using Geodesic = CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> >;
+
+template <class Rules>
+class Rule_set : public ::testing::Test {};
+
+typedef ::testing::Types<vtp::Vtp_pruning, vtp::Exhaustive_pruning, vtp::Without_rule_1_pruning,
+                         vtp::Without_rules_2_3_pruning> Rule_sets;
+
+struct Rule_set_names
+{
+  template <class Rules>
+  static std::string GetName(int) { return sanitize_test_name(Rules::name()); }
+};
+
+TYPED_TEST_SUITE(Rule_set, Rule_sets, Rule_set_names);
+
+// geosphere and cube-meshed are symmetric (many exact ties), mushroom and
+// elephant-with-holes have borders, degtri_sliding zero-area faces, b9_mesh
+// several components.
+const char* const meshes[] = { "elephant.off", "geosphere.off", "cube-meshed.off", "mushroom.off",
+                               "elephant-with-holes.off", "degtri_sliding.off", "b9_mesh.off" };
+
+TYPED_TEST(Rule_set, distances_match_smsp_from_vertices)
+{
+  for(const char* name : meshes) {
+    std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
+    ASSERT_TRUE(m) << name;
+    const vertex_descriptor s = first_non_isolated_vertex(*m);
+    Geodesic<TypeParam> g(*m);
+    g.add_source(s);
+    g.propagate();
+    std::vector<double> d;
+    for(vertex_descriptor v : vertices(*m)) d.push_back(g.distance(v));
+    EXPECT_TRUE(distances_match(d, smsp_distances(*m, s), 1e-12 * bbox_diagonal(*m))) << name;
+  }
+}
+
+// Against the default rule set, from a point of a face, at vertices and at points.
+TYPED_TEST(Rule_set, distances_match_vtp_from_a_face_point)
+{
+  for(const char* name : meshes) {
+    std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
+    ASSERT_TRUE(m) << name;
+    const Location source(Mesh::Face_index(static_cast<Mesh::size_type>(num_faces(*m) / 2)), {{0.2, 0.5, 0.3}});
+    Geodesic<TypeParam> g(*m);
+    Geodesic<vtp::Vtp_pruning> reference(*m);
+    g.add_source(source);
+    reference.add_source(source);
+    g.propagate();
+    reference.propagate();
+    std::vector<double> d, r;
+    for(vertex_descriptor v : vertices(*m)) { d.push_back(g.distance(v)); r.push_back(reference.distance(v)); }
+    const double tolerance = 1e-12 * bbox_diagonal(*m);
+    EXPECT_TRUE(distances_match(d, r, tolerance)) << name;
+    for(Mesh::Face_index f : faces(*m)) {
+      if(std::size_t(f) % 7) continue;
+      const Location q(f, {{0.3, 0.3, 0.4}});
+      const double x = g.distance(q), y = reference.distance(q);
+      if(std::isinf(y)) EXPECT_EQ(x, y) << name;
+      else EXPECT_NEAR(x, y, tolerance) << name << " face " << std::size_t(f);
+    }
+  }
+}
+
+// The switches do what they say: a disabled rule prunes nothing, an enabled
+// one prunes something, and the exhaustive checks prune at least as many
+// windows as the neighbour checks at merges.
+TYPED_TEST(Rule_set, the_rule_switches_are_real)
+{
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh("elephant.off");
+  ASSERT_TRUE(m);
+  Geodesic<TypeParam> g(*m);
+  g.add_source(vertex_descriptor(0));
+  g.propagate();
+  const vtp::Statistics& s = g.statistics();
+  EXPECT_EQ(s.pruned_rule_1 > 0, TypeParam::rule_1);
+  EXPECT_EQ(s.pruned_rule_2 > 0, TypeParam::rules_2_3);
+  EXPECT_EQ(s.pruned_rule_3 > 0, TypeParam::rules_2_3);
+  EXPECT_GT(s.pruned_vertex_check, 0u);
+
+  Geodesic<vtp::Vtp_pruning> reference(*m);
+  reference.add_source(vertex_descriptor(0));
+  reference.propagate();
+  const vtp::Statistics& r = reference.statistics();
+  if(!TypeParam::rule_1 || !TypeParam::rules_2_3) EXPECT_GT(s.windows_propagated, r.windows_propagated);
+  if(TypeParam::exhaustive) EXPECT_LE(s.windows_propagated, r.windows_propagated);
+}
+
+} // namespace
