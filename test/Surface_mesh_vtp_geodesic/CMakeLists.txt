@@ -27,6 +27,7 @@ smvg_add_gtest(test_against_smsp unit)
 smvg_add_gtest(test_analytic_metamorphic unit)
 smvg_add_gtest(test_surface_queries unit)
 smvg_add_gtest(test_rule_sets unit)
+smvg_add_gtest(test_pruning_cases unit)
 if(TARGET vtp_geodesic_distances)
   # Its PLY, path and isoline files are read back with CGAL's readers.
   target_compile_definitions(test_surface_queries PRIVATE SMVG_CLI_TOOL="$<TARGET_FILE:vtp_geodesic_distances>")
@@ -40,7 +41,8 @@ if(TARGET vtp_geodesic_distances)
   foreach(case missing_file non_triangle non_manifold source_out_of_range source_negative
                  face_out_of_range barycentric_negative barycentric_sum edge_out_of_range
                  edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output
-                 good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets)
+                 good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets
+                 rules_unknown good_run_rule_sets)
     add_test(NAME cli_${case}
       COMMAND ${CMAKE_COMMAND}
         -DTOOL=$<TARGET_FILE:vtp_geodesic_distances>

@@ -15,6 +15,9 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
+#include <CGAL/number_type_basic.h>
+#include <CGAL/number_utils.h>
+
 #include <array>
 #include <cmath>
 #include <stdexcept>

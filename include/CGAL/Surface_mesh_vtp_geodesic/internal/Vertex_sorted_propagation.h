@@ -33,6 +33,9 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
+#include <CGAL/number_type_basic.h>
+#include <CGAL/number_utils.h>
+
 #include <algorithm>
 #include <deque>
 #include <functional>
