@@ -74,12 +74,13 @@ Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int
   return r;
 }
 
-// One rule set: best time of `repeat` vertex-only runs, and its counters.
-template <class Rules>
-void print_variant(const Mesh& mesh, vertex_descriptor s, int repeat, const std::vector<double>* reference,
-                   double diagonal, double base_time)
+// One variant: best time of `repeat` vertex-only runs, and its counters;
+// returns the time.  Times are relative to `base_time` (0: this is the base).
+template <class Rules, class Merge = CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge>
+double print_variant(const char* name, const Mesh& mesh, vertex_descriptor s, int repeat,
+                     const std::vector<double>* reference, double diagonal, double base_time)
 {
-  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, Rules> Traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, Rules, Merge> Traits;
   double best = 1e300;
   CGAL::Surface_mesh_vtp_geodesics_3::Statistics stats;
   std::size_t memory = 0;
@@ -97,10 +98,11 @@ void print_variant(const Mesh& mesh, vertex_descriptor s, int repeat, const std:
   }
   std::size_t mismatched = 0;
   const double err = reference ? max_difference(distance, *reference, mismatched) / diagonal : 0;
-  std::printf("%-16s %10.4f %10.2f %14zu %12zu %10.1f %10zu %10zu %10zu %16.3g%s\n", Rules::name(), best,
+  std::printf("%-16s %10.4f %10.2f %14zu %12zu %10.1f %10zu %10zu %10zu %16.3g%s\n", name, best,
               base_time > 0 ? best / base_time : 1.0, stats.windows_propagated, stats.peak_live_windows,
               memory / 1048576.0, stats.pruned_rule_1, stats.pruned_rule_2, stats.pruned_rule_3, err,
               mismatched ? " (reachability differs!)" : "");
+  return best;
 }
 
 // The vertex whose distance is the median of the finite ones.
@@ -206,7 +208,7 @@ int main(int argc, char** argv)
   if(variants) {
     Run reference;
     if(smsp) reference = run_smsp(mesh, single, repeat);
-    const Run lean = run_vtp(mesh, single, repeat, Vtp_mode::vertex_distances_only);
+    const Run lean = run_vtp(mesh, single, repeat, Vtp_mode::vertex_distances_only);   // also warms up
     namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
     std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d, vertex distances only\n", path.c_str(),
                 static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)), source, repeat);
@@ -214,11 +216,12 @@ int main(int argc, char** argv)
                 "propagations", "peak_windows", "memory_MB", "rule_1", "rule_2", "rule_3",
                 smsp ? "max|d-smsp|/diag" : "max|d-vtp|/diag");
     const std::vector<double>& ref = smsp ? reference.distance : lean.distance;
-    print_variant<vtp::Vtp_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
-    print_variant<vtp::Exhaustive_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
-    print_variant<vtp::Without_rule_1_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
-    print_variant<vtp::Without_rules_2_3_pruning>(mesh, s, repeat, &ref, diagonal, lean.time_s);
-    if(smsp) std::printf("%-16s %10.4f %10.2f\n", "(SMSP)", reference.time_s, reference.time_s / lean.time_s);
+    const double base = print_variant<vtp::Vtp_pruning>("vtp", mesh, s, repeat, &ref, diagonal, 0);
+    print_variant<vtp::Exhaustive_pruning>("exhaustive", mesh, s, repeat, &ref, diagonal, base);
+    print_variant<vtp::Vtp_pruning, vtp::Order_preserving_merge>("opvtp", mesh, s, repeat, &ref, diagonal, base);
+    print_variant<vtp::Without_rule_1_pruning>("no-rule-1", mesh, s, repeat, &ref, diagonal, base);
+    print_variant<vtp::Without_rules_2_3_pruning>("no-rules-2-3", mesh, s, repeat, &ref, diagonal, base);
+    if(smsp) std::printf("%-16s %10.4f %10.2f\n", "(SMSP)", reference.time_s, reference.time_s / base);
     return 0;
   }
   const Run vtp = run_vtp(mesh, single, repeat);

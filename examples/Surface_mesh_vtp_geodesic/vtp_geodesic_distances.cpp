@@ -26,6 +26,7 @@
 // --output-ply FILE   the mesh with properties "distance" (-1 where unreachable),
 //                     "source" (nearest source, -1 where unreachable) and a colour ramp
 // --rules R           the pruning rule set: vtp (default), exhaustive, no-rule-1, no-rules-2-3
+// --merge M           the secondary merger: order-free (default, VTP) or order-preserving (OPVTP)
 // --stats             one JSON object of counters on standard output
 // Bad input: a one-line message on standard error, a non-zero exit status,
 // and no output file.
@@ -62,7 +63,8 @@ typedef CGAL::Polygon_mesh_processing::Face_location<Mesh, double> Face_location
 const char* const usage =
   "usage: vtp_geodesic_distances [MESH] [--source V|f:F:b0,b1,b2|e:H:t]... [--max-distance D]\n"
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
-  "         [--output FILE] [--output-ply FILE] [--rules vtp|exhaustive|no-rule-1|no-rules-2-3] [--stats]\n";
+  "         [--output FILE] [--output-ply FILE] [--rules vtp|exhaustive|no-rule-1|no-rules-2-3]\n"
+  "         [--merge order-free|order-preserving] [--stats]\n";
 
 // A source as written on the command line, checked against the mesh later.
 struct Source_argument
@@ -86,6 +88,7 @@ struct Options
   std::string output;
   std::string output_ply;
   std::string rules = "vtp";
+  std::string merge = "order-free";
   bool stats = false;
 };
 
@@ -140,7 +143,7 @@ Options parse(int argc, char** argv)
     const std::string a = argv[i];
     const bool takes_value = a == "--source" || a == "--output" || a == "--max-distance" || a == "--target" ||
                              a == "--path-to" || a == "--path-output" || a == "--isolines" ||
-                             a == "--isolines-output" || a == "--output-ply" || a == "--rules";
+                             a == "--isolines-output" || a == "--output-ply" || a == "--rules" || a == "--merge";
     if(takes_value) {
       if(i + 1 >= argc) fail("option " + a + " needs a value");
       const std::string value = argv[++i];
@@ -151,6 +154,10 @@ Options parse(int argc, char** argv)
         if(value != "vtp" && value != "exhaustive" && value != "no-rule-1" && value != "no-rules-2-3")
           fail("--rules takes vtp, exhaustive, no-rule-1 or no-rules-2-3, not '" + value + "'");
         o.rules = value;
+      } else if(a == "--merge") {
+        if(value != "order-free" && value != "order-preserving")
+          fail("--merge takes order-free or order-preserving, not '" + value + "'");
+        o.merge = value;
       }
       else if(a == "--path-output") o.path_output = value;
       else if(a == "--isolines-output") o.isolines_output = value;
@@ -319,11 +326,11 @@ std::vector<Point_3> path_from(const Geodesic& geodesic, vertex_descriptor v)
   return path;
 }
 
-// Everything but reading the mesh, for one rule set.
-template <class PruningRules>
+// Everything but reading the mesh, for one rule set and merger.
+template <class PruningRules, class SecondaryMerge>
 int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 {
-  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules> Traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules, SecondaryMerge> Traits;
   typedef CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> Geodesic;
 
   // Everything is checked before any work or output.
@@ -398,14 +405,14 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   }
 
   if(options.stats) {
-    std::printf("{\"mesh\": \"%s\", \"rules\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
+    std::printf("{\"mesh\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
                 "\"stopped_at_targets\": %s, "
                 "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"propagation_s\": %.6f, "
                 "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
                 "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
                 "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
                 "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
-                options.mesh.c_str(), PruningRules::name(), static_cast<std::size_t>(num_vertices(mesh)),
+                options.mesh.c_str(), PruningRules::name(), SecondaryMerge::name(), static_cast<std::size_t>(num_vertices(mesh)),
                 static_cast<std::size_t>(num_faces(mesh)), geodesic.sources().size(), targets.size(),
                 full_field || targets.empty() ? "false" : "true",
                 s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
@@ -414,6 +421,23 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
                 s.pseudo_source_emissions, unreachable, max_distance, geodesic.memory_bytes());
   }
   return 0;
+}
+
+namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
+
+template <class PruningRules>
+int run_with_merge(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+{
+  if(options.merge == "order-preserving") return run<PruningRules, vtp::Order_preserving_merge>(options, mesh, indices);
+  return run<PruningRules, vtp::Order_free_merge>(options, mesh, indices);
+}
+
+int run_with_rules(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+{
+  if(options.rules == "exhaustive") return run_with_merge<vtp::Exhaustive_pruning>(options, mesh, indices);
+  if(options.rules == "no-rule-1") return run_with_merge<vtp::Without_rule_1_pruning>(options, mesh, indices);
+  if(options.rules == "no-rules-2-3") return run_with_merge<vtp::Without_rules_2_3_pruning>(options, mesh, indices);
+  return run_with_merge<vtp::Vtp_pruning>(options, mesh, indices);
 }
 
 } // namespace
@@ -428,9 +452,5 @@ int main(int argc, char** argv)
   if(!Smvg_example::read_triangle_mesh(options.mesh, mesh, error, &file_faces)) fail(error);
   const Mesh_indices indices(mesh, file_faces);
 
-  namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
-  if(options.rules == "exhaustive") return run<vtp::Exhaustive_pruning>(options, mesh, indices);
-  if(options.rules == "no-rule-1") return run<vtp::Without_rule_1_pruning>(options, mesh, indices);
-  if(options.rules == "no-rules-2-3") return run<vtp::Without_rules_2_3_pruning>(options, mesh, indices);
-  return run<vtp::Vtp_pruning>(options, mesh, indices);
+  return run_with_rules(options, mesh, indices);
 }

@@ -1,4 +1,4 @@
-// Every rule set (pruning_rules.h) is a complete algorithm: the same exact
+// Every rule set and secondary merger (pruning_rules.h) is a complete algorithm: the same exact
 // distances as CGAL's Surface_mesh_shortest_path and as each other, on real
 // meshes (symmetric, with borders, with zero-area faces, several components),
 // from vertex and face sources; and each switch really switches its rules.
@@ -10,19 +10,31 @@ namespace {
 using namespace vtp_test;
 namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
 
-template <class Rules>
-using Geodesic = CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> >;
+// A rule set and a secondary merger.
+template <class PruningRules, class SecondaryMerge = vtp::Order_free_merge>
+struct Variant
+{
+  typedef PruningRules Rules;
+  typedef SecondaryMerge Merge;
+  static std::string name() { return std::string(Rules::name()) + "_" + Merge::name(); }
+};
 
-template <class Rules>
+template <class V>
+using Geodesic = CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, typename V::Rules, typename V::Merge> >;
+
+typedef Variant<vtp::Vtp_pruning> Vtp;
+
+template <class V>
 class Rule_set : public ::testing::Test {};
 
-typedef ::testing::Types<vtp::Vtp_pruning, vtp::Exhaustive_pruning, vtp::Without_rule_1_pruning,
-                         vtp::Without_rules_2_3_pruning> Rule_sets;
+typedef ::testing::Types<Vtp, Variant<vtp::Exhaustive_pruning>, Variant<vtp::Without_rule_1_pruning>,
+                         Variant<vtp::Without_rules_2_3_pruning>, Variant<vtp::Vtp_pruning, vtp::Order_preserving_merge> >
+  Rule_sets;
 
 struct Rule_set_names
 {
-  template <class Rules>
-  static std::string GetName(int) { return sanitize_test_name(Rules::name()); }
+  template <class V>
+  static std::string GetName(int) { return sanitize_test_name(V::name()); }
 };
 
 TYPED_TEST_SUITE(Rule_set, Rule_sets, Rule_set_names);
@@ -56,7 +68,7 @@ TYPED_TEST(Rule_set, distances_match_vtp_from_a_face_point)
     ASSERT_TRUE(m) << name;
     const Location source(Mesh::Face_index(static_cast<Mesh::size_type>(num_faces(*m) / 2)), {{0.2, 0.5, 0.3}});
     Geodesic<TypeParam> g(*m);
-    Geodesic<vtp::Vtp_pruning> reference(*m);
+    Geodesic<Vtp> reference(*m);
     g.add_source(source);
     reference.add_source(source);
     g.propagate();
@@ -86,17 +98,20 @@ TYPED_TEST(Rule_set, the_rule_switches_are_real)
   g.add_source(vertex_descriptor(0));
   g.propagate();
   const vtp::Statistics& s = g.statistics();
-  EXPECT_EQ(s.pruned_rule_1 > 0, TypeParam::rule_1);
-  EXPECT_EQ(s.pruned_rule_2 > 0, TypeParam::rules_2_3);
-  EXPECT_EQ(s.pruned_rule_3 > 0, TypeParam::rules_2_3);
+  typedef typename TypeParam::Rules Rules;
+  EXPECT_EQ(s.pruned_rule_1 > 0, Rules::rule_1);
+  EXPECT_EQ(s.pruned_rule_2 > 0, Rules::rules_2_3);
+  EXPECT_EQ(s.pruned_rule_3 > 0, Rules::rules_2_3);
   EXPECT_GT(s.pruned_vertex_check, 0u);
 
-  Geodesic<vtp::Vtp_pruning> reference(*m);
+  Geodesic<Vtp> reference(*m);
   reference.add_source(vertex_descriptor(0));
   reference.propagate();
   const vtp::Statistics& r = reference.statistics();
-  if(!TypeParam::rule_1 || !TypeParam::rules_2_3) EXPECT_GT(s.windows_propagated, r.windows_propagated);
-  if(TypeParam::exhaustive) EXPECT_LE(s.windows_propagated, r.windows_propagated);
+  if(!Rules::rule_1 || !Rules::rules_2_3) EXPECT_GT(s.windows_propagated, r.windows_propagated);
+  if(Rules::exhaustive) EXPECT_LE(s.windows_propagated, r.windows_propagated);
+  // The merger changes the order of waiting windows, hence what is pruned.
+  if(TypeParam::Merge::order_preserving) EXPECT_NE(s.windows_propagated, r.windows_propagated);
 }
 
 } // namespace

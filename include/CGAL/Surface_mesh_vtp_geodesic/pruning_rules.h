@@ -74,6 +74,30 @@ struct Without_rules_2_3_pruning
   static const char* name() { return "no-rules-2-3"; }
 };
 
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  Secondary merger tag of VTP (Qin et al. 2016, Section 5.1), the default: a
+  list propagated inside the traversed area onto a wavefront edge is put
+  before or after the list waiting there, by the side it comes from.
+*/
+struct Order_free_merge
+{
+  static constexpr bool order_preserving = false;
+  static const char* name() { return "order-free"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  Secondary merger tag of OPVTP (Qin et al. 2016, Section 5.1): each window of
+  such a list is inserted into the waiting list at its place in the order of
+  the windows' first endpoints; pruning is left to the next propagation.
+*/
+struct Order_preserving_merge
+{
+  static constexpr bool order_preserving = true;
+  static const char* name() { return "order-preserving"; }
+};
+
 } // namespace Surface_mesh_vtp_geodesics_3
 } // namespace CGAL
 

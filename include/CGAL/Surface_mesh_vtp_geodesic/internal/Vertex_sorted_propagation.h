@@ -74,6 +74,7 @@ template <class FT, class Traits>
 class Vertex_sorted_propagation
 {
   typedef typename Traits::Pruning_rules Rules;   // compile-time switches, see pruning_rules.h
+  typedef typename Traits::Secondary_merge Secondary_merge;
   typedef internal::Window<FT> Window;
   typedef Compact_triangle_mesh<FT> Mesh;
 
@@ -295,6 +296,7 @@ private:
     const Index source = (*m_nearest_source)[v];
     if(!(sigma < m_emitted_sigma[v])) return;
     m_emitted_sigma[v] = sigma;
+    m_secondary = false;   // new windows go first in a waiting list (Section 5.2)
     ++m_stats->pseudo_source_emissions;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index hv = m_mesh.corners[c];       // v -> a
@@ -331,6 +333,7 @@ private:
   // are unknown: the full range, which only the pointwise tests use.
   void emit_point_source_windows(Index f, const std::array<FT, 3>& b, Index source)
   {
+    m_secondary = false;
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
       FT x, y;
       point_in_halfedge_frame(m_mesh, h, b, x, y);
@@ -584,7 +587,8 @@ private:
       if(!m_is_listed_pending[target]) { m_is_listed_pending[target] = 1; m_pending_halfedges.push_back(target); }
       return;
     }
-    if(side == Side::left) { merge(incoming, waiting); waiting = incoming; }
+    if(Secondary_merge::order_preserving && m_secondary) insert_in_order(waiting, incoming);
+    else if(side == Side::left) { merge(incoming, waiting); waiting = incoming; }
     else merge(waiting, incoming);
   }
 
@@ -609,6 +613,28 @@ private:
       }
     }
     m_arena.splice_back(l, r);
+  }
+
+  // The order-preserving secondary merger: each window of `incoming` goes
+  // before the first window of `l` whose first endpoint is not smaller (a
+  // walk along the linked list in place of the paper's binary search).
+  void insert_in_order(Window_list& l, Window_list& incoming)
+  {
+    for(Index j = incoming.head; j != null_index;) {
+      const Index next_j = m_arena[j].next;
+      Index i = l.head;
+      while(i != null_index && m_arena[i].b0 < m_arena[j].b0) i = m_arena[i].next;
+      if(i == null_index) { m_arena.link_back(l, j); }
+      else {
+        Window& w = m_arena[j];
+        w.next = i;
+        w.prev = m_arena[i].prev;
+        if(w.prev == null_index) l.head = j; else m_arena[w.prev].next = j;
+        m_arena[i].prev = j;
+      }
+      j = next_j;
+    }
+    incoming = Window_list();
   }
 
   void merge_checking_all_pairs(Window_list& l, Window_list& r)
