@@ -76,11 +76,12 @@ Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int
 
 // One variant: best time of `repeat` vertex-only runs, and its counters;
 // returns the time.  Times are relative to `base_time` (0: this is the base).
-template <class Rules, class Merge = CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge>
+template <class Rules, class Merge = CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge,
+          class Management = CGAL::Surface_mesh_vtp_geodesics_3::Vertex_sorted_management>
 double print_variant(const char* name, const Mesh& mesh, vertex_descriptor s, int repeat,
                      const std::vector<double>* reference, double diagonal, double base_time)
 {
-  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, Rules, Merge> Traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, Rules, Merge, Management> Traits;
   double best = 1e300;
   CGAL::Surface_mesh_vtp_geodesics_3::Statistics stats;
   std::size_t memory = 0;
@@ -219,6 +220,8 @@ int main(int argc, char** argv)
     const double base = print_variant<vtp::Vtp_pruning>("vtp", mesh, s, repeat, &ref, diagonal, 0);
     print_variant<vtp::Exhaustive_pruning>("exhaustive", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Vtp_pruning, vtp::Order_preserving_merge>("opvtp", mesh, s, repeat, &ref, diagonal, base);
+    print_variant<vtp::Vtp_pruning, vtp::Order_free_merge, vtp::Face_sorted_management>("ftp", mesh, s, repeat, &ref, diagonal, base);
+    print_variant<vtp::Vtp_pruning, vtp::Order_preserving_merge, vtp::Face_sorted_management>("opftp", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Without_rule_1_pruning>("no-rule-1", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Without_rules_2_3_pruning>("no-rules-2-3", mesh, s, repeat, &ref, diagonal, base);
     if(smsp) std::printf("%-16s %10.4f %10.2f\n", "(SMSP)", reference.time_s, reference.time_s / base);

@@ -27,6 +27,7 @@
 //                     "source" (nearest source, -1 where unreachable) and a colour ramp
 // --rules R           the pruning rule set: vtp (default), exhaustive, no-rule-1, no-rules-2-3
 // --merge M           the secondary merger: order-free (default, VTP) or order-preserving (OPVTP)
+// --management W      the wavefront: vertex (default, VTP) or face (FTP)
 // --stats             one JSON object of counters on standard output
 // Bad input: a one-line message on standard error, a non-zero exit status,
 // and no output file.
@@ -64,7 +65,7 @@ const char* const usage =
   "usage: vtp_geodesic_distances [MESH] [--source V|f:F:b0,b1,b2|e:H:t]... [--max-distance D]\n"
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
   "         [--output FILE] [--output-ply FILE] [--rules vtp|exhaustive|no-rule-1|no-rules-2-3]\n"
-  "         [--merge order-free|order-preserving] [--stats]\n";
+  "         [--merge order-free|order-preserving] [--management vertex|face] [--stats]\n";
 
 // A source as written on the command line, checked against the mesh later.
 struct Source_argument
@@ -89,6 +90,7 @@ struct Options
   std::string output_ply;
   std::string rules = "vtp";
   std::string merge = "order-free";
+  std::string management = "vertex";
   bool stats = false;
 };
 
@@ -143,7 +145,7 @@ Options parse(int argc, char** argv)
     const std::string a = argv[i];
     const bool takes_value = a == "--source" || a == "--output" || a == "--max-distance" || a == "--target" ||
                              a == "--path-to" || a == "--path-output" || a == "--isolines" ||
-                             a == "--isolines-output" || a == "--output-ply" || a == "--rules" || a == "--merge";
+                             a == "--isolines-output" || a == "--output-ply" || a == "--rules" || a == "--merge" || a == "--management";
     if(takes_value) {
       if(i + 1 >= argc) fail("option " + a + " needs a value");
       const std::string value = argv[++i];
@@ -158,6 +160,9 @@ Options parse(int argc, char** argv)
         if(value != "order-free" && value != "order-preserving")
           fail("--merge takes order-free or order-preserving, not '" + value + "'");
         o.merge = value;
+      } else if(a == "--management") {
+        if(value != "vertex" && value != "face") fail("--management takes vertex or face, not '" + value + "'");
+        o.management = value;
       }
       else if(a == "--path-output") o.path_output = value;
       else if(a == "--isolines-output") o.isolines_output = value;
@@ -327,10 +332,10 @@ std::vector<Point_3> path_from(const Geodesic& geodesic, vertex_descriptor v)
 }
 
 // Everything but reading the mesh, for one rule set and merger.
-template <class PruningRules, class SecondaryMerge>
+template <class PruningRules, class SecondaryMerge, class Management>
 int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 {
-  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules, SecondaryMerge> Traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules, SecondaryMerge, Management> Traits;
   typedef CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> Geodesic;
 
   // Everything is checked before any work or output.
@@ -405,14 +410,14 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   }
 
   if(options.stats) {
-    std::printf("{\"mesh\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
+    std::printf("{\"mesh\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"management\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
                 "\"stopped_at_targets\": %s, "
                 "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"propagation_s\": %.6f, "
                 "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
                 "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
                 "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
                 "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
-                options.mesh.c_str(), PruningRules::name(), SecondaryMerge::name(), static_cast<std::size_t>(num_vertices(mesh)),
+                options.mesh.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(), static_cast<std::size_t>(num_vertices(mesh)),
                 static_cast<std::size_t>(num_faces(mesh)), geodesic.sources().size(), targets.size(),
                 full_field || targets.empty() ? "false" : "true",
                 s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
@@ -425,11 +430,18 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 
 namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
 
+template <class PruningRules, class SecondaryMerge>
+int run_with_management(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+{
+  if(options.management == "face") return run<PruningRules, SecondaryMerge, vtp::Face_sorted_management>(options, mesh, indices);
+  return run<PruningRules, SecondaryMerge, vtp::Vertex_sorted_management>(options, mesh, indices);
+}
+
 template <class PruningRules>
 int run_with_merge(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 {
-  if(options.merge == "order-preserving") return run<PruningRules, vtp::Order_preserving_merge>(options, mesh, indices);
-  return run<PruningRules, vtp::Order_free_merge>(options, mesh, indices);
+  if(options.merge == "order-preserving") return run_with_management<PruningRules, vtp::Order_preserving_merge>(options, mesh, indices);
+  return run_with_management<PruningRules, vtp::Order_free_merge>(options, mesh, indices);
 }
 
 int run_with_rules(const Options& options, const Mesh& mesh, const Mesh_indices& indices)

@@ -96,9 +96,10 @@ elseif(CASE STREQUAL "good_run_face_source_at_vertex")
 elseif(CASE STREQUAL "rules_unknown")
   expect_failure("${DATA_DIR}/tetrahedron.off" --rules fastest)
   expect_failure("${DATA_DIR}/tetrahedron.off" --merge sorted)
+  expect_failure("${DATA_DIR}/tetrahedron.off" --management edge)
 elseif(CASE STREQUAL "good_run_rule_sets")
   foreach(rules vtp exhaustive no-rule-1 no-rules-2-3)
-    execute_process(COMMAND "${TOOL}" "${DATA_DIR}/tetrahedron.off" --rules ${rules} --merge order-preserving
+    execute_process(COMMAND "${TOOL}" "${DATA_DIR}/tetrahedron.off" --rules ${rules} --merge order-preserving --management face
                     RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "exit code ${rc} for --rules ${rules}: ${stderr}")

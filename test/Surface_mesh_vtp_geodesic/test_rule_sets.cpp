@@ -10,17 +10,20 @@ namespace {
 using namespace vtp_test;
 namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
 
-// A rule set and a secondary merger.
-template <class PruningRules, class SecondaryMerge = vtp::Order_free_merge>
+// A rule set, a secondary merger and a wavefront management.
+template <class PruningRules, class SecondaryMerge = vtp::Order_free_merge,
+          class WavefrontManagement = vtp::Vertex_sorted_management>
 struct Variant
 {
   typedef PruningRules Rules;
   typedef SecondaryMerge Merge;
-  static std::string name() { return std::string(Rules::name()) + "_" + Merge::name(); }
+  typedef WavefrontManagement Management;
+  static std::string name() { return std::string(Rules::name()) + "_" + Merge::name() + "_" + Management::name(); }
 };
 
 template <class V>
-using Geodesic = CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, typename V::Rules, typename V::Merge> >;
+using Geodesic = CGAL::Surface_mesh_vtp_geodesic<
+  Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, typename V::Rules, typename V::Merge, typename V::Management> >;
 
 typedef Variant<vtp::Vtp_pruning> Vtp;
 
@@ -28,7 +31,9 @@ template <class V>
 class Rule_set : public ::testing::Test {};
 
 typedef ::testing::Types<Vtp, Variant<vtp::Exhaustive_pruning>, Variant<vtp::Without_rule_1_pruning>,
-                         Variant<vtp::Without_rules_2_3_pruning>, Variant<vtp::Vtp_pruning, vtp::Order_preserving_merge> >
+                         Variant<vtp::Without_rules_2_3_pruning>, Variant<vtp::Vtp_pruning, vtp::Order_preserving_merge>,
+                         Variant<vtp::Vtp_pruning, vtp::Order_free_merge, vtp::Face_sorted_management>,
+                         Variant<vtp::Vtp_pruning, vtp::Order_preserving_merge, vtp::Face_sorted_management> >
   Rule_sets;
 
 struct Rule_set_names
@@ -110,8 +115,33 @@ TYPED_TEST(Rule_set, the_rule_switches_are_real)
   const vtp::Statistics& r = reference.statistics();
   if(!Rules::rule_1 || !Rules::rules_2_3) EXPECT_GT(s.windows_propagated, r.windows_propagated);
   if(Rules::exhaustive) EXPECT_LE(s.windows_propagated, r.windows_propagated);
-  // The merger changes the order of waiting windows, hence what is pruned.
-  if(TypeParam::Merge::order_preserving) EXPECT_NE(s.windows_propagated, r.windows_propagated);
+  // The merger and the management change the order of windows, hence what is pruned.
+  if(TypeParam::Merge::order_preserving || TypeParam::Management::face_sorted)
+    EXPECT_NE(s.windows_propagated, r.windows_propagated);
+}
+
+// Stopping at a target works with every variant: exact where finite, and early.
+TYPED_TEST(Rule_set, stop_vertices_is_exact_and_early)
+{
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh("mushroom.off");
+  ASSERT_TRUE(m);
+  Geodesic<TypeParam> stopped(*m), reference(*m);
+  stopped.add_source(Location(Mesh::Face_index(40), {{0.2, 0.3, 0.5}}));
+  reference.add_source(Location(Mesh::Face_index(40), {{0.2, 0.3, 0.5}}));
+  reference.propagate();
+  std::vector<double> d;
+  for(vertex_descriptor v : vertices(*m)) d.push_back(reference.distance(v));
+  std::vector<double> sorted = d;
+  std::sort(sorted.begin(), sorted.end());
+  const vertex_descriptor target(static_cast<Mesh::size_type>(std::find(d.begin(), d.end(), sorted[sorted.size() / 2]) - d.begin()));
+  const vertex_descriptor targets[] = { target };
+  stopped.propagate(vtp::parameters::stop_vertices(targets));
+  const double tolerance = 1e-12 * bbox_diagonal(*m);
+  EXPECT_NEAR(stopped.distance(target), d[std::size_t(target)], tolerance);
+  EXPECT_LT(stopped.statistics().vertices_popped, reference.statistics().vertices_popped);
+  EXPECT_LT(stopped.statistics().windows_propagated, reference.statistics().windows_propagated);
+  for(vertex_descriptor v : vertices(*m))
+    if(std::isfinite(stopped.distance(v))) EXPECT_NEAR(stopped.distance(v), d[std::size_t(v)], tolerance);
 }
 
 } // namespace

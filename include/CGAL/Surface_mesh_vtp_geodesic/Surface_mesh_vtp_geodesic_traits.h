@@ -78,9 +78,12 @@ private:
   \tparam K a model of `Kernel`
   \tparam PruningRules the rule set tag; `Surface_mesh_vtp_geodesics_3::Vtp_pruning` by default
   \tparam SecondaryMerge the secondary merger tag; `Surface_mesh_vtp_geodesics_3::Order_free_merge` by default
+  \tparam WavefrontManagement the wavefront management tag;
+          `Surface_mesh_vtp_geodesics_3::Vertex_sorted_management` by default
 */
 template <class K, class PruningRules = Surface_mesh_vtp_geodesics_3::Vtp_pruning,
-          class SecondaryMerge = Surface_mesh_vtp_geodesics_3::Order_free_merge>
+          class SecondaryMerge = Surface_mesh_vtp_geodesics_3::Order_free_merge,
+          class WavefrontManagement = Surface_mesh_vtp_geodesics_3::Vertex_sorted_management>
 class Surface_mesh_vtp_geodesic_traits : public K
 {
 public:
@@ -89,6 +92,7 @@ public:
   typedef typename K::Point_3 Point_3;
   typedef PruningRules Pruning_rules;
   typedef SecondaryMerge Secondary_merge;
+  typedef WavefrontManagement Wavefront_management;
   typedef Surface_mesh_vtp_geodesics_3::Triangle_layout_2<FT> Triangle_layout_2;
   typedef Surface_mesh_vtp_geodesics_3::Compute_triangle_layout_2<K> Compute_triangle_layout_2;
 

@@ -98,6 +98,31 @@ struct Order_preserving_merge
   static const char* name() { return "order-preserving"; }
 };
 
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  Wavefront management tag of VTP (Qin et al. 2016, Section 5.2), the default:
+  the priority queue holds vertices; popping one adds all its faces to the
+  traversed area.
+*/
+struct Vertex_sorted_management
+{
+  static constexpr bool face_sorted = false;
+  static const char* name() { return "vertex"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  Wavefront management tag of FTP (Qin et al. 2016, Section 5.1): the priority
+  queue holds the faces in front of the wavefront, keyed by the distance from
+  the source to their apex through the window lists waiting on their edges;
+  popping one adds that single face to the traversed area.
+*/
+struct Face_sorted_management
+{
+  static constexpr bool face_sorted = true;
+  static const char* name() { return "face"; }
+};
+
 } // namespace Surface_mesh_vtp_geodesics_3
 } // namespace CGAL
 

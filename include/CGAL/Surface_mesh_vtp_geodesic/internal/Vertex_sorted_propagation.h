@@ -75,6 +75,7 @@ class Vertex_sorted_propagation
 {
   typedef typename Traits::Pruning_rules Rules;   // compile-time switches, see pruning_rules.h
   typedef typename Traits::Secondary_merge Secondary_merge;
+  typedef typename Traits::Wavefront_management Management;
   typedef internal::Window<FT> Window;
   typedef Compact_triangle_mesh<FT> Mesh;
 
@@ -126,6 +127,7 @@ public:
     m_pending_halfedges.clear();
     m_arena.clear();
     m_queue = Vertex_queue();
+    m_face_queue = Vertex_queue();
     m_geodesic_update.clear();
     m_emissions.clear();
     m_is_target.assign(nv, 0);
@@ -146,17 +148,38 @@ public:
     }
 
     std::size_t pops_until_check = 0;
+    // After each pop: stop if the targets are final (checked every so often).
+    auto stop_now = [&]() {
+      if(!targeted || m_targets_left != 0 || pops_until_check-- != 0) return false;
+      std::size_t cost = 0;
+      const FT bound = wavefront_lower_bound(cost);
+      if(targets_are_final(request.stop_vertices, bound)) { stop_at(bound, result); return true; }
+      pops_until_check = cost / 16;   // keeps the checks a small fraction of the work
+      return false;
+    };
+    if(Management::face_sorted) {
+      // FTP: the sources' 1-rings form the first traversed area, then one face at a time.
+      for(std::size_t i = 0; i < request.sources.size(); ++i)
+        if(request.sources[i].is_vertex() && !m_popped[request.sources[i].vertex]) pop_vertex(request.sources[i].vertex);
+    }
     for(;;) {
-      while(!m_queue.empty()) {
-        const std::pair<FT, Index> top = m_queue.top();
-        m_queue.pop();
-        if(m_popped[top.second] || top.first > result.distance[top.second]) continue;
-        pop_vertex(top.second);
-        if(targeted && m_targets_left == 0 && pops_until_check-- == 0) {
-          std::size_t cost = 0;
-          const FT bound = wavefront_lower_bound(cost);
-          if(targets_are_final(request.stop_vertices, bound)) { stop_at(bound, result); return; }
-          pops_until_check = cost / 16;   // keeps the checks a small fraction of the work
+      if(Management::face_sorted) {
+        while(!m_face_queue.empty()) {
+          const std::pair<FT, Index> top = m_face_queue.top();
+          m_face_queue.pop();
+          if(m_visited[top.second]) continue;
+          ++m_epoch;
+          visit_face(top.second);
+          geodesic_update();
+          if(stop_now()) return;
+        }
+      } else {
+        while(!m_queue.empty()) {
+          const std::pair<FT, Index> top = m_queue.top();
+          m_queue.pop();
+          if(m_popped[top.second] || top.first > result.distance[top.second]) continue;
+          pop_vertex(top.second);
+          if(stop_now()) return;
         }
       }
       if(m_pending_count == 0) break;
@@ -193,14 +216,19 @@ private:
 
   void pop_vertex(Index v)
   {
-    m_popped[v] = 1;
-    if(m_is_target[v]) --m_targets_left;
+    mark_popped(v);
     ++m_epoch;
-    ++m_stats->vertices_popped;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c)
       visit_face(face_of(m_mesh.corners[c]));
     if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
     geodesic_update();
+  }
+
+  void mark_popped(Index v)
+  {
+    m_popped[v] = 1;
+    if(m_is_target[v]) --m_targets_left;
+    ++m_stats->vertices_popped;
   }
 
   void finish()
@@ -217,6 +245,8 @@ private:
   // vertex still in the queue.  Between pops nothing else is alive.
   FT wavefront_lower_bound(std::size_t& cost)
   {
+    while(!m_queue.empty() && (m_popped[m_queue.top().second] || m_queue.top().first > (*m_distance)[m_queue.top().second]))
+      m_queue.pop();   // outdated entries
     FT bound = m_queue.empty() ? infinity() : m_queue.top().first;
     std::size_t kept = 0;
     for(Index h : m_pending_halfedges) {
@@ -250,6 +280,16 @@ private:
     if(m_visited[f]) return;
     m_visited[f] = 1;
     m_visit_epoch[f] = m_epoch;
+    if(Management::face_sorted) {
+      // FTP pops no vertex: a vertex counts as popped, and a pseudo-source
+      // emits, once a face of its joins the traversed area.
+      for(Index h = 3 * f; h < 3 * f + 3; ++h) {
+        const Index v = m_mesh.origin[h];
+        if(m_popped[v]) continue;
+        mark_popped(v);
+        if((m_mesh.is_pseudo_source[v] || m_is_source[v]) && (*m_distance)[v] < infinity()) m_emissions.push_back(v);
+      }
+    }
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
       if(m_pending[h].empty()) continue;
       m_geodesic_update.push_back(std::make_pair(h, m_pending[h]));
@@ -580,6 +620,7 @@ private:
       m_geodesic_update.push_back(std::make_pair(target, incoming));
       return;
     }
+    if(Management::face_sorted) push_face(target, incoming);
     Window_list& waiting = m_pending[target];
     if(waiting.empty()) {
       waiting = incoming;
@@ -613,6 +654,20 @@ private:
       }
     }
     m_arena.splice_back(l, r);
+  }
+
+  // FTP's priority of the face of h: the distance from the source to its
+  // apex through the windows arriving on h (an older, smaller key stays in
+  // the queue: the order only matters for speed).
+  void push_face(Index h, const Window_list& incoming)
+  {
+    const FT cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
+    FT key = infinity();
+    for(Index i = incoming.head; i != null_index; i = m_arena[i].next) {
+      const Window& w = m_arena[i];
+      key = (std::min)(key, w.py < FT(0) && cy >= FT(0) ? apex_visibility(w, cx, cy).distance : nearest_distance(w));
+    }
+    m_face_queue.push(std::make_pair(key, face_of(h)));
   }
 
   // The order-preserving secondary merger: each window of `incoming` goes
@@ -689,6 +744,7 @@ private:
   std::size_t m_targets_left = 0;                  // stop vertices not popped yet
   Window_arena<FT> m_arena;
   Vertex_queue m_queue;   // ties broken by vertex index: equal distances never collide
+  Vertex_queue m_face_queue;   // FTP: faces keyed by the distance to their apex
   std::deque<std::pair<Index, Window_list> > m_geodesic_update;
   std::vector<Index> m_emissions;
 
