@@ -17,7 +17,7 @@ held by value.
 
 It must also be default constructible if no traits object is passed to the constructor.
 
-\cgalHasModel `CGAL::Surface_mesh_vtp_geodesic_traits<K, PruningRules>`
+\cgalHasModel `CGAL::Surface_mesh_vtp_geodesic_traits<K, PruningRules, SecondaryMerge, WavefrontManagement>`
 */
 class SurfaceMeshVtpGeodesicTraits_3
 {
@@ -39,6 +39,14 @@ public:
   /// and `Without_rules_2_3_pruning` (the ablations of the paper's Fig. 12). A tag has
   /// `static constexpr bool` members `rule_1`, `rules_2_3` and `exhaustive`.
   typedef unspecified_type Pruning_rules;
+
+  /// The secondary merger tag: `CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge` (VTP)
+  /// or `Order_preserving_merge` (OPVTP), with a `static constexpr bool order_preserving`.
+  typedef unspecified_type Secondary_merge;
+
+  /// The wavefront management tag: `CGAL::Surface_mesh_vtp_geodesics_3::Vertex_sorted_management`
+  /// (VTP) or `Face_sorted_management` (FTP), with a `static constexpr bool face_sorted`.
+  typedef unspecified_type Wavefront_management;
 
   /// The planar layout of a triangle \f$ ABC \f$ in the frame of its edge \f$ AB \f$:
   /// a struct with public members `FT length`, `FT apex_x` and `FT apex_y`, such that
