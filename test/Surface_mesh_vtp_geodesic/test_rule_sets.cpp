@@ -144,4 +144,36 @@ TYPED_TEST(Rule_set, stop_vertices_is_exact_and_early)
     if(std::isfinite(stopped.distance(v))) EXPECT_NEAR(stopped.distance(v), d[std::size_t(v)], tolerance);
 }
 
+// The traits' Path_length_comparison is the one predicate all pruning goes
+// through.  One undecided about every comparison within 1e-4 relative (the
+// safe branch a filtered predicate takes where its interval straddles 0,
+// with a very wide interval) prunes less: still exact, with more windows.
+struct Undecided_traits : CGAL::Surface_mesh_vtp_geodesic_traits<K>
+{
+  Path_length_comparison path_length_comparison_object() const { return Path_length_comparison(1e-4); }
+};
+
+TEST(Path_length_comparison, undecided_comparisons_keep_the_distances_exact)
+{
+  std::size_t safe_windows = 0, pruned_windows = 0;
+  for(const char* name : { "geosphere.off", "cube-meshed.off", "mushroom.off", "degtri_sliding.off", "elephant.off" }) {
+    std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
+    ASSERT_TRUE(m) << name;
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, Undecided_traits> safe(*m);
+    Geodesic<Vtp> pruned(*m);
+    safe.add_source(vertex_descriptor(0));
+    pruned.add_source(vertex_descriptor(0));
+    safe.propagate();
+    pruned.propagate();
+    std::vector<double> d;
+    for(vertex_descriptor v : vertices(*m)) d.push_back(safe.distance(v));
+    EXPECT_TRUE(distances_match(d, smsp_distances(*m, vertex_descriptor(0)), 1e-12 * bbox_diagonal(*m))) << name;
+    // Where every win is clear (planar cube-meshed, tiny degtri_sliding) nothing changes.
+    EXPECT_GE(safe.statistics().windows_propagated, pruned.statistics().windows_propagated) << name;
+    safe_windows += safe.statistics().windows_propagated;
+    pruned_windows += pruned.statistics().windows_propagated;
+  }
+  EXPECT_GT(safe_windows, pruned_windows);
+}
+
 } // namespace

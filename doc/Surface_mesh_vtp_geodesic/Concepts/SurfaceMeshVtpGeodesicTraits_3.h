@@ -76,6 +76,15 @@ public:
   /// - `Kernel::Compute_squared_length_3`
   typedef unspecified_type Compute_triangle_layout_2;
 
+  /// The predicate every pruning decision goes through: `bool shorter(FT a, FT b) const`,
+  /// true if a path of length `a` is shorter than one of length `b` by more than rounding, and
+  /// `bool shorter_via(FT a, FT s, FT b) const`, the same for `a + sqrt(s)`. A window is pruned only
+  /// where it returns true, so a model may answer false wherever it is unsure (a filtered
+  /// predicate's safe branch): that prunes less and costs time, never correctness. It must answer
+  /// true for clear wins, which also stop windows from going round a closed surface.
+  /// The default model compares with the margin `relative_distance_tolerance()`.
+  typedef unspecified_type Path_length_comparison;
+
   /// Kernel functor constructing the points of locations, paths and isolines
   /// (`Kernel::Construct_barycenter_3`).
   typedef unspecified_type Construct_barycenter_3;
@@ -127,6 +136,9 @@ public:
 
   /// Returns the layout functor.
   Compute_triangle_layout_2 compute_triangle_layout_2_object() const;
+
+  /// Returns the path length comparison.
+  Path_length_comparison path_length_comparison_object() const;
 
 /// @}
 };

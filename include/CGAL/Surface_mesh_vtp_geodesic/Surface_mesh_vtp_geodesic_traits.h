@@ -8,6 +8,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/pruning_rules.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
 #include <CGAL/number_type_basic.h>   // CGAL::sqrt and to_double of the basic number types
 #include <CGAL/number_utils.h>
 
@@ -101,6 +102,13 @@ public:
 
   Compute_triangle_layout_2 compute_triangle_layout_2_object() const
   { return Compute_triangle_layout_2(static_cast<const K&>(*this)); }
+
+  /// The predicate every pruning decision goes through: `shorter(a, b)` is
+  /// `a < b * (1 - relative_distance_tolerance())`, and `shorter_via(a, s, b)`
+  /// the same for `a + sqrt(s)` and `b`.
+  typedef Surface_mesh_vtp_geodesics_3::internal::Distance_margin<FT> Path_length_comparison;
+  Path_length_comparison path_length_comparison_object() const
+  { return Path_length_comparison(FT(relative_distance_tolerance())); }
 
   /// \name Tolerances
   /// All tolerances of the package, each relative to a length of the mesh.

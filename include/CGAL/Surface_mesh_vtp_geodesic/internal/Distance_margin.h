@@ -4,7 +4,10 @@
 //
 // Every pruning decision compares two path lengths and needs a strict win:
 // a rounding-level win at an exact tie could discard a window whose
-// replacement (a path bent at a crossing point) no window carries.
+// replacement (a path bent at a crossing point) no window carries.  This is
+// the default model of the traits' Path_length_comparison, the one predicate
+// all pruning goes through.  (A model may not answer "never shorter": the
+// comparisons are also what stops windows going round a closed surface.)
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_DISTANCE_MARGIN_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_DISTANCE_MARGIN_H
@@ -22,6 +25,12 @@ struct Distance_margin
   FT one_minus_eps;
   explicit Distance_margin(const FT& relative_tolerance) : one_minus_eps(FT(1) - relative_tolerance) {}
   bool shorter(const FT& a, const FT& b) const { return a < b * one_minus_eps; }
+  // "a + sqrt(squared) is shorter than b", without the square root.
+  bool shorter_via(const FT& a, const FT& squared, const FT& b) const
+  {
+    const FT slack = b * one_minus_eps - a;
+    return slack > FT(0) && squared < slack * slack;
+  }
 };
 
 } // namespace internal

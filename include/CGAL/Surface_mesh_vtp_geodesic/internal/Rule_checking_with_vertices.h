@@ -27,20 +27,18 @@ namespace internal {
   the segment from T to the window's end next to the vertex the input and
   output edges share), D(T) + |T b| < w(b) at that end b.
 */
-template <class FT>
+template <class FT, class Margin>
 bool is_dominated_by_vertices(const Window<FT>& w, const FT& length,
                               const FT& d_start, const FT& d_end,
                               const FT& d_far, const FT& far_x, const FT& far_y,
-                              bool far_checks_b0, const Distance_margin<FT>& margin)
+                              bool far_checks_b0, const Margin& margin)
 {
   if(margin.shorter(d_start + w.b1, w.distance_at_b1())) return true;
   if(margin.shorter(d_end + (length - w.b0), w.distance_at_b0())) return true;
   const FT b = far_checks_b0 ? w.b0 : w.b1;
   const FT dx = far_x - b;
   const FT fb = far_checks_b0 ? w.distance_at_b0() : w.distance_at_b1();
-  // d_far + |T b| < (1 - eps) fb, without the square root.
-  const FT slack = fb * margin.one_minus_eps - d_far;
-  return slack > FT(0) && dx * dx + far_y * far_y < slack * slack;
+  return margin.shorter_via(d_far, dx * dx + far_y * far_y, fb);   // d_far + |T b| < fb
 }
 
 } // namespace internal

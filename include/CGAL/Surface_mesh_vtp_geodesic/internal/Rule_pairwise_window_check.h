@@ -54,9 +54,9 @@ inline FT distance_to_source(const Window<FT>& w, const FT& x)
 
 // The crossing-ray test above: U's boundary ray ends at K with distance fK and
 // key k.  Trims V; returns true if nothing of V is left.
-template <class FT>
+template <class FT, class Margin>
 bool prune_by_boundary_ray(const FT& K, const FT& fK, const FT& k, Window<FT>& v,
-                           const Distance_margin<FT>& margin)
+                           const Margin& margin)
 {
   if(v.k0 >= k) {
     if(!(K > v.b0)) return false;
@@ -85,10 +85,10 @@ const int overlap_bisection_depth = 4;
 // below the tangents at the ends and where the tangents meet.  Where that
 // bound is too coarse but both ends agree, the interval is halved (a few
 // levels: pruning less is always safe).
-template <class FT>
+template <class FT, class Margin>
 bool dominates_on(const Window<FT>& u, const Window<FT>& v, const FT& l, const FT& r,
                   const FT& ul, const FT& ur, const FT& vl, const FT& vr,
-                  const Distance_margin<FT>& margin, int depth)
+                  const Margin& margin, int depth)
 {
   if(!margin.shorter(ul, vl) || !margin.shorter(ur, vr)) return false;
   const FT dl = vl - v.sigma, dr = vr - v.sigma;
@@ -107,10 +107,10 @@ bool dominates_on(const Window<FT>& u, const Window<FT>& v, const FT& l, const F
 }
 
 // Trims `v` where `u` is shorter over the whole overlap [l, r] of the two.
-template <class FT>
+template <class FT, class Margin>
 bool prune_by_overlap(const FT& l, const FT& r, const FT& ul, const FT& ur,
                       const FT& vl, const FT& vr, const Window<FT>& u, Window<FT>& v,
-                      const Distance_margin<FT>& margin)
+                      const Margin& margin)
 {
   if(!dominates_on(u, v, l, r, ul, ur, vl, vr, margin, overlap_bisection_depth)) return false;
   if(!(l > v.b0) && !(r < v.b1)) return true;
@@ -134,8 +134,8 @@ FT distance_at(const Window<FT>& w, const FT& x)
 // of f's interval by the rays of g ending before K: the test points can be
 // the other window's ends (Cases 1-6 of Fig. 3 compare there too).
 // Trims f to the rays ending before K if g is shorter at K (g covers K).
-template <class FT>
-bool cut_after(Window<FT>& f, const Window<FT>& g, const FT& K, const Distance_margin<FT>& margin)
+template <class FT, class Margin>
+bool cut_after(Window<FT>& f, const Window<FT>& g, const FT& K, const Margin& margin)
 {
   if(!(K < f.b1)) return false;
   const FT dq = distance_to_source(f, K);
@@ -146,8 +146,8 @@ bool cut_after(Window<FT>& f, const Window<FT>& g, const FT& K, const Distance_m
 }
 
 // Trims g to the rays ending after K if f is shorter at K (f covers K).
-template <class FT>
-bool cut_before(Window<FT>& g, const Window<FT>& f, const FT& K, const Distance_margin<FT>& margin)
+template <class FT, class Margin>
+bool cut_before(Window<FT>& g, const Window<FT>& f, const FT& K, const Margin& margin)
 {
   if(!(K > g.b0)) return false;
   const FT dq = distance_to_source(g, K);
@@ -174,9 +174,9 @@ FT crossing_fraction(const Window<FT>& a, const FT& x, const Window<FT>& b, cons
 // ending at x along a segment ending at the farther of the crossings of
 // v's two boundary rays; if u is shorter there, it is shorter on the whole
 // segment (Prop. A.1 (a)) and v is redundant.
-template <class FT>
+template <class FT, class Margin>
 bool dominates_swapped(const Window<FT>& u, const FT& x, const FT& ux_distance,
-                       const Window<FT>& v, const Distance_margin<FT>& margin)
+                       const Window<FT>& v, const Margin& margin)
 {
   const FT s = (std::min)(FT(1), (std::max)(crossing_fraction(v, v.b0, u, x), crossing_fraction(v, v.b1, u, x)));
   if(!(s > FT(0))) return false;
@@ -185,8 +185,8 @@ bool dominates_swapped(const Window<FT>& u, const FT& x, const FT& ux_distance,
   return margin.shorter(u.sigma + s * (ux_distance - u.sigma), v.sigma + CGAL::sqrt(dx * dx + dy * dy));
 }
 
-template <class FT>
-Pair_outcome check_key_ordered_pair(Window<FT>& f, Window<FT>& g, const Distance_margin<FT>& margin)
+template <class FT, class Margin>
+Pair_outcome check_key_ordered_pair(Window<FT>& f, Window<FT>& g, const Margin& margin)
 {
   if(!(g.b1 > f.b0)) {
     if(dominates_swapped(f, f.b0, f.distance_at_b0(), g, margin)) return Pair_outcome::second_removed;
@@ -209,8 +209,8 @@ inline Pair_outcome swapped(Pair_outcome o)
 }
 
 // Cross-checks two windows on the same halfedge that crossed the same face.
-template <class FT>
-Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Distance_margin<FT>& margin)
+template <class FT, class Margin>
+Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Margin& margin)
 {
   Pair_outcome o = Pair_outcome::keep_both;
   if(a.k1 <= b.k0) o = check_key_ordered_pair(a, b, margin);

@@ -90,7 +90,7 @@ public:
   Vertex_sorted_propagation(const Mesh& mesh, const Traits& traits)
     : m_mesh(mesh),
       m_relative_length_tolerance(FT(traits.relative_window_length_tolerance())),
-      m_margin(FT(traits.relative_distance_tolerance()))
+      m_margin(traits.path_length_comparison_object())
   {}
 
   static FT infinity() { return std::numeric_limits<FT>::infinity(); }
@@ -724,7 +724,7 @@ private:
 
   const Mesh& m_mesh;
   const FT m_relative_length_tolerance;
-  const Distance_margin<FT> m_margin;
+  const typename Traits::Path_length_comparison m_margin;   // every pruning decision
   std::vector<FT>* m_distance = nullptr;
   std::vector<Index>* m_nearest_source = nullptr;
   FT m_maximum_distance = infinity();
