@@ -9,6 +9,10 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
@@ -484,6 +488,63 @@ TEST(Flat, isolines_around_a_central_source_are_circles)
     for(std::size_t i = 1; i < angles.size(); ++i) gap = (std::max)(gap, angles[i] - angles[i - 1]);
     EXPECT_LT(gap, 0.2) << "radius " << r << ": the polyline goes all around";
   }
+}
+
+// --------------------------------------------------------------------------
+// Another FaceGraph: Polyhedron_3 (no internal indices) answers the same
+
+TEST(Mesh_types, polyhedron_answers_surface_queries_like_surface_mesh)
+{
+  typedef CGAL::Polyhedron_3<K> Polyhedron;
+  typedef boost::graph_traits<Polyhedron> PGT;
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh("mushroom.off");
+  ASSERT_TRUE(m);
+  // The same vertices and faces, in the same order.
+  std::vector<Point_3> points;
+  for(vertex_descriptor v : vertices(*m)) points.push_back(m->point(v));
+  std::vector<std::vector<std::size_t> > polygons;
+  for(face_descriptor f : faces(*m)) {
+    polygons.emplace_back();
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, *m), *m)) polygons.back().push_back(std::size_t(source(h, *m)));
+  }
+  Polyhedron p;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, p);
+  std::vector<PGT::vertex_descriptor> pv(vertices(p).begin(), vertices(p).end());
+  std::vector<PGT::face_descriptor> pf(faces(p).begin(), faces(p).end());
+  ASSERT_EQ(pf.size(), num_faces(*m));
+  std::map<PGT::vertex_descriptor, std::size_t> index;
+  for(std::size_t i = 0; i < pv.size(); ++i) index[pv[i]] = i;
+  // A Surface_mesh location as a Polyhedron location: the same weights on the same corners.
+  auto to_polyhedron = [&](const Location& l) {
+    std::array<double, 3> b{{0, 0, 0}};
+    int k = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(pf[std::size_t(l.first)], p), p)) {
+      const std::size_t v = index[source(h, p)];
+      for(int j = 0; j < 3; ++j) if(polygons[std::size_t(l.first)][j] == v) b[k] = l.second[j];
+      ++k;
+    }
+    return std::make_pair(pf[std::size_t(l.first)], b);
+  };
+
+  const Location s(face_descriptor(50), {{0.2, 0.3, 0.5}});
+  Geodesic g(*m);
+  CGAL::Surface_mesh_vtp_geodesic<Polyhedron> gp(p);
+  g.add_source(s);
+  gp.add_source(to_polyhedron(s));
+  g.propagate();
+  gp.propagate();
+  const double tolerance = 1e-12 * bbox_diagonal(*m);
+  for(std::size_t i = 0; i < pv.size(); ++i) EXPECT_NEAR(gp.distance(pv[i]), g.distance(vertex_descriptor(static_cast<Mesh::size_type>(i))), tolerance);
+  for(const Location& q : random_locations(*m, 50, 23)) {
+    EXPECT_NEAR(gp.distance(to_polyhedron(q)), g.distance(q), tolerance);
+    std::vector<Point_3> a, b;
+    g.shortest_path_points_to_source_points(q, std::back_inserter(a));
+    gp.shortest_path_points_to_source_points(to_polyhedron(q), std::back_inserter(b));
+    EXPECT_NEAR(length(b), length(a), tolerance);
+  }
+  std::vector<std::vector<Point_3> > lines;
+  gp.isolines(0.5 * gp.distance(pv[100]), std::back_inserter(lines));
+  EXPECT_FALSE(lines.empty());
 }
 
 // --------------------------------------------------------------------------
