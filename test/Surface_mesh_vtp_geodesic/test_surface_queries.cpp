@@ -199,13 +199,7 @@ TEST_P(Surface_queries, interior_edge_sources_match_smsp)
   check_paths(g);
 }
 
-// CGAL issue 6681: a source on a border edge.
-TEST_P(Surface_queries, border_edge_sources_match_smsp)
-{
-  const halfedge_descriptor h = border_halfedge_with_face(*mesh);
-  if(h == Mesh::null_halfedge()) GTEST_SKIP() << "closed mesh";
-  check_edge_source(*mesh, h, 0.61, tolerance);
-}
+
 
 TEST_P(Surface_queries, vertex_sources_match_smsp_at_surface_points)
 {
@@ -300,6 +294,24 @@ TEST_P(Surface_queries, isoline_points_lie_on_their_level)
   for(const auto& line : lines) expected += line.first == levels[1];
   EXPECT_EQ(single.size(), expected);
 }
+
+// CGAL issue 6681: a source on a border edge (meshes with borders).
+class Border_edge_sources : public Surface_queries {};
+
+TEST_P(Border_edge_sources, match_smsp)
+{
+  const halfedge_descriptor h = border_halfedge_with_face(*mesh);
+  ASSERT_NE(h, Mesh::null_halfedge()) << "a mesh with a border";
+  check_edge_source(*mesh, h, 0.61, tolerance);
+  Geodesic g(*mesh);
+  g.add_source(on_halfedge(*mesh, h, 0.61));
+  g.propagate();
+  check_paths(g);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Border_edge_sources,
+                         ::testing::Values("mushroom.off", "b9_mesh.off", "elephant-with-holes.off"),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return sanitize_test_name(i.param); });
 
 INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Surface_queries,
                          ::testing::Values("elephant.off", "mushroom.off", "cow.off", "b9_mesh.off"),
