@@ -68,7 +68,7 @@ public:
     std::vector<FT> value(g);
     std::vector<Index> local(g * g);   // crossing ids of the sub-edges inside the face, by grid pair
     for(Index f = 0; f < static_cast<Index>(m_mesh.number_of_faces); ++f) {
-      if(!(m_mesh.apex_y[3 * f] > FT(0))) continue;   // a zero-area face has no area to cross
+      if(is_zero_area_face(m_mesh, f)) continue;   // no area to cross
       for(int i = 0; i <= m_n; ++i)
         for(int j = 0; i + j <= m_n; ++j) value[grid(i, j)] = grid_value(f, i, j);
       for(std::size_t l = 0; l < nl; ++l) {

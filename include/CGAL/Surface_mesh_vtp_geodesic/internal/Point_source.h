@@ -96,8 +96,13 @@ void point_in_halfedge_frame(const Compact_triangle_mesh<FT>& mesh, Index h,
   y = bc * mesh.apex_y[h];
 }
 
+// As in the pseudo-source classification: a face with a zero apex height
+// (a zero-length edge has the other two along one line).
 template <class FT>
-bool is_zero_area_face(const Compact_triangle_mesh<FT>& mesh, Index f) { return !(mesh.apex_y[3 * f] > FT(0)); }
+bool is_zero_area_face(const Compact_triangle_mesh<FT>& mesh, Index f)
+{
+  return !(mesh.apex_y[3 * f] > FT(0)) || !(mesh.apex_y[3 * f + 1] > FT(0)) || !(mesh.apex_y[3 * f + 2] > FT(0));
+}
 
 // Calls fn(face, barycentric) for every face a point of face f lies in: f,
 // the face across the edge it lies on, and, where a face has zero area (its
