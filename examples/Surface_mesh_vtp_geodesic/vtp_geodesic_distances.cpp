@@ -172,8 +172,8 @@ Options parse(int argc, char** argv)
         o.isolines = parse_integer(value, a);
         if(o.isolines < 1) fail("--isolines takes a positive number of levels");
       } else {
-        o.max_distance = std::strtod(value.c_str(), nullptr);
-        if(parse_number(value, a) < 0) fail("--max-distance takes a non-negative number, not '" + value + "'");
+        o.max_distance = parse_number(value, a);
+        if(o.max_distance < 0) fail("--max-distance takes a non-negative number, not '" + value + "'");
       }
     } else if(a == "--stats") {
       o.stats = true;
