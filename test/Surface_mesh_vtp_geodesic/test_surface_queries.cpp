@@ -643,8 +643,11 @@ TEST(Reuse, new_sources_on_the_same_object_do_not_grow_memory)
     g.propagate();
     memory.push_back(g.memory_bytes());
   }
-  const std::size_t first_two = (std::max)(memory[0], memory[1]);
-  for(int run = 2; run < 6; ++run) EXPECT_LE(memory[run], first_two) << "run " << run;
+  // The propagation's storage reaches its size in the first two runs; only
+  // the per-propagation query index (the sources by face) follows the
+  // sources.  So from then on a run holds exactly what the run with the
+  // same sources two runs before held.
+  for(int run = 3; run < 6; ++run) EXPECT_EQ(memory[run], memory[run - 2]) << "run " << run;
   EXPECT_GT(memory[0], 0u);
 }
 

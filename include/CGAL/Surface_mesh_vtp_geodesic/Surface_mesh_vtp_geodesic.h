@@ -398,7 +398,9 @@ public:
   {
     return m_propagation.memory_bytes() + m_result.windows.memory_bytes() +
            m_result.distance.capacity() * sizeof(FT) + m_result.nearest_source.capacity() * sizeof(internal_index) +
-           m_mesh.memory_bytes();
+           m_mesh.memory_bytes() + (m_field ? m_field->memory_bytes() : 0) +
+           m_vertices.capacity() * sizeof(vertex_descriptor) + m_faces.capacity() * sizeof(face_descriptor) +
+           m_halfedges.capacity() * sizeof(halfedge_descriptor);
   }
   /// @}
 
@@ -466,9 +468,7 @@ private:
     if(m_mesh.corner_begin[v] == m_mesh.corner_begin[v + 1])
       return Face_location(Graph_traits::null_face(), Barycentric_coordinates{{FT(1), FT(0), FT(0)}});
     const internal_index h = m_mesh.corners[m_mesh.corner_begin[v]];
-    Barycentric_coordinates b{{FT(0), FT(0), FT(0)}};
-    b[h % 3] = FT(1);
-    return Face_location(m_faces[h / 3], b);
+    return Face_location(m_faces[h / 3], Surface_mesh_vtp_geodesics_3::internal::corner_barycentric<FT>(h));
   }
 
   void add_stop_vertices(CGAL::internal_np::Param_not_found) {}
@@ -516,16 +516,14 @@ private:
     Surface_mesh_vtp_geodesics_3::internal::backtrace_shortest_path(field(), f, b, [&](const Path_event& e) { report(e, visitor); });
   }
 
+  // From v as a corner of one of its faces (an isolated vertex has no path).
   template <class Visitor>
   void trace_from_vertex(internal_index v, Visitor& visitor) const
   {
-    const Field& fd = field();
-    if(!fd.is_exact(m_result.distance[v])) return;
-    if(fd.is_vertex_source(v) && m_result.distance[v] == FT(0)) return;   // the path is the point itself
+    field();
+    if(m_mesh.corner_begin[v] == m_mesh.corner_begin[v + 1]) return;
     const internal_index h = m_mesh.corners[m_mesh.corner_begin[v]];
-    Barycentric_coordinates b{{FT(0), FT(0), FT(0)}};
-    b[h % 3] = FT(1);
-    trace(h / 3, b, visitor);
+    trace(h / 3, Surface_mesh_vtp_geodesics_3::internal::corner_barycentric<FT>(h), visitor);
   }
 
   template <class Visitor>

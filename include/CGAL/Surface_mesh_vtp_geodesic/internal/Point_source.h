@@ -83,6 +83,15 @@ Point_source<FT> make_point_source(const Compact_triangle_mesh<FT>& mesh, Index 
   return s;
 }
 
+// The barycentric coordinates of the corner of face h / 3 where h starts.
+template <class FT>
+std::array<FT, 3> corner_barycentric(Index h)
+{
+  std::array<FT, 3> b{};
+  b[h % 3] = FT(1);
+  return b;
+}
+
 // A point of face f in the frame of its halfedge h = 3f + i: corner i at
 // the origin, corner i+1 at (length, 0), corner i+2 at the apex.
 template <class FT>

@@ -78,6 +78,10 @@ public:
   }
 
   const Mesh& mesh() const { return m_mesh; }
+  std::size_t memory_bytes() const
+  {
+    return m_is_vertex_source.capacity() + m_face_sources.capacity() * sizeof(Face_source);
+  }
   const FT& vertex_distance(Index v) const { return m_result.distance[v]; }
   bool is_vertex_source(Index v) const { return m_is_vertex_source[v] != 0; }
   const FT& exact_bound() const { return m_result.exact_bound; }
@@ -110,23 +114,23 @@ public:
   }
 
   // The smallest term at b in f, skipping the windows recorded on
-  // `excluded_halfedge` and the corner `excluded_vertex`.  With
-  // `at_corner`, b is that corner and windows on the halfedges through it
-  // are skipped: their paths to it run along the halfedge and reach it from
-  // the face beyond, which is searched in its turn.
+  // `excluded_halfedge`.  With `at_corner`, a corner of f, b is that corner:
+  // its own term and the windows on the halfedges through it are skipped
+  // (their paths to it run along the halfedge and reach it from the face
+  // beyond, which is searched in its turn).
   Witness best_in_face(Index f, const Barycentric& b, Index excluded_halfedge = null_index,
-                       Index excluded_vertex = null_index, bool at_corner = false) const
+                       Index at_corner = null_index) const
   {
     Witness best;
     FT x[3], y[3];
     for(int i = 0; i < 3; ++i) point_in_halfedge_frame(m_mesh, 3 * f + i, b, x[i], y[i]);
     for(int i = 0; i < 3; ++i) {
       const Index h = 3 * f + i, v = m_mesh.origin[h];
-      if(v != excluded_vertex) {
+      if(v != at_corner) {
         const FT d = m_result.distance[v] + CGAL::sqrt(x[i] * x[i] + y[i] * y[i]);
         if(d < best.value) { best = Witness(); best.kind = Witness::Kind::corner; best.value = d; best.halfedge = h; best.source = m_result.nearest_source[v]; }
       }
-      const bool through_corner = at_corner && (v == excluded_vertex || m_mesh.origin[next_halfedge(h)] == excluded_vertex);
+      const bool through_corner = at_corner != null_index && (v == at_corner || m_mesh.origin[next_halfedge(h)] == at_corner);
       if(h == excluded_halfedge || through_corner) continue;
       m_result.windows.for_each(h, [&](const Recorded_window<FT>& r) {
         FT c;
@@ -153,9 +157,7 @@ public:
     Witness best;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index h = m_mesh.corners[c], f = face_of(h);
-      Barycentric b{};
-      b[h % 3] = FT(1);
-      const Witness w = best_in_face(f, b, null_index, v, true);
+      const Witness w = best_in_face(f, corner_barycentric<FT>(h), null_index, v);
       if(w.value < best.value) { best = w; face = f; }
     }
     return best;
