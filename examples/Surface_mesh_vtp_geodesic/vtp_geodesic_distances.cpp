@@ -352,9 +352,10 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   for(long long t : options.targets) targets.push_back(indices.vertex(t, "target"));
   const vertex_descriptor path_to = options.path_to >= 0 ? indices.vertex(options.path_to, "--path-to") : Mesh::null_vertex();
 
-  // Targets alone need only their own distances: stop there.
+  // Targets alone need only their own distances: stop there.  (Without
+  // targets, stop_vertices is empty and the run complete anyway.)
   const bool full_field = !options.output.empty() || !options.output_ply.empty() || options.isolines > 0 ||
-                          path_to != Mesh::null_vertex() || (options.targets.empty() && !options.stats);
+                          path_to != Mesh::null_vertex();
   namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
   const bool need_windows = !targets.empty() || path_to != Mesh::null_vertex() || options.isolines > 0;
   const std::vector<vertex_descriptor> no_targets;

@@ -41,7 +41,8 @@ struct Statistics
   std::size_t recorded_windows = 0;
   /// largest number of windows alive at once
   std::size_t peak_live_windows = 0;
-  /// vertices taken from the priority queue
+  /// vertices taken from the priority queue (face-sorted management: vertices
+  /// one of whose faces joined the traversed area)
   std::size_t vertices_popped = 0;
   /// times a source or pseudo-source emitted windows (a pseudo-source again when its distance improves)
   std::size_t pseudo_source_emissions = 0;

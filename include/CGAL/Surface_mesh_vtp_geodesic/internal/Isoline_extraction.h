@@ -110,15 +110,13 @@ private:
   {
     for(int k = 0; k < 3; ++k) {
       bool on = true;
-      for(const std::array<int, 2>& p : points) {
-        const int w[3] = { m_n - p[0] - p[1], p[0], p[1] };
-        on = on && w[(k + 2) % 3] == 0;
-      }
+      for(const std::array<int, 2>& p : points) on = on && weight(p, (k + 2) % 3, m_n) == 0;
       if(on) return k;
     }
     return -1;
   }
 
+  // The weight (in steps of 1/n) of grid point p on a corner of the face.
   static int weight(const std::array<int, 2>& p, int corner, int n)
   {
     return corner == 0 ? n - p[0] - p[1] : p[corner - 1];
