@@ -99,9 +99,10 @@ double print_variant(const char* name, const Mesh& mesh, vertex_descriptor s, in
   }
   std::size_t mismatched = 0;
   const double err = reference ? max_difference(distance, *reference, mismatched) / diagonal : 0;
-  std::printf("%-16s %10.4f %10.2f %14zu %12zu %10.1f %10zu %10zu %10zu %16.3g%s\n", name, best,
+  std::printf("%-16s %10.4f %10.2f %14zu %12zu %10.1f %10zu %10zu %10zu %10zu %10zu %10zu %16.3g%s\n", name, best,
               base_time > 0 ? best / base_time : 1.0, stats.windows_propagated, stats.peak_live_windows,
-              memory / 1048576.0, stats.pruned_rule_1, stats.pruned_rule_2, stats.pruned_rule_3, err,
+              memory / 1048576.0, stats.pruned_rule_1, stats.pruned_rule_2, stats.pruned_rule_3,
+              stats.pruned_one_angle_one_split, stats.pruned_edge_trimming, stats.pruned_vertex_check, err,
               mismatched ? " (reachability differs!)" : "");
   return best;
 }
@@ -213,11 +214,15 @@ int main(int argc, char** argv)
     namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
     std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d, vertex distances only\n", path.c_str(),
                 static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)), source, repeat);
-    std::printf("%-16s %10s %10s %14s %12s %10s %10s %10s %10s %16s\n", "rule set", "time_s", "time/vtp",
-                "propagations", "peak_windows", "memory_MB", "rule_1", "rule_2", "rule_3",
+    std::printf("%-16s %10s %10s %14s %12s %10s %10s %10s %10s %10s %10s %10s %16s\n", "rule set", "time_s", "time/vtp",
+                "propagations", "peak_windows", "memory_MB", "rule_1", "rule_2", "rule_3", "1_angle", "trimming",
+                "vertex",
                 smsp ? "max|d-smsp|/diag" : "max|d-vtp|/diag");
     const std::vector<double>& ref = smsp ? reference.distance : lean.distance;
     const double base = print_variant<vtp::Vtp_pruning>("vtp", mesh, s, repeat, &ref, diagonal, 0);
+    print_variant<vtp::Chen_han_pruning>("vtp-ch", mesh, s, repeat, &ref, diagonal, base);
+    print_variant<vtp::Mmp_trimming>("vtp-mmp", mesh, s, repeat, &ref, diagonal, base);
+    print_variant<vtp::Vtp_trimming>("vtp-trimming", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Exhaustive_pruning>("exhaustive", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Vtp_pruning, vtp::Order_preserving_merge>("opvtp", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Vtp_pruning, vtp::Order_free_merge, vtp::Face_sorted_management>("ftp", mesh, s, repeat, &ref, diagonal, base);

@@ -25,7 +25,8 @@
 //                     unreachable); on standard output if no other output is asked
 // --output-ply FILE   the mesh with properties "distance" (-1 where unreachable),
 //                     "source" (nearest source, -1 where unreachable) and a colour ramp
-// --rules R           the pruning rule set: vtp (default), exhaustive, no-rule-1, no-rules-2-3
+// --rules R           the pruning rule set: vtp (default), chen-han, mmp, trimming, exhaustive,
+//                     no-rule-1, no-rules-2-3
 // --merge M           the secondary merger: order-free (default, VTP) or order-preserving (OPVTP)
 // --management W      the wavefront: vertex (default, VTP) or face (FTP)
 // --stats             one JSON object of counters on standard output
@@ -64,7 +65,7 @@ typedef CGAL::Polygon_mesh_processing::Face_location<Mesh, double> Face_location
 const char* const usage =
   "usage: vtp_geodesic_distances [MESH] [--source V|f:F:b0,b1,b2|e:H:t]... [--max-distance D]\n"
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
-  "         [--output FILE] [--output-ply FILE] [--rules vtp|exhaustive|no-rule-1|no-rules-2-3]\n"
+  "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3]\n"
   "         [--merge order-free|order-preserving] [--management vertex|face] [--stats]\n";
 
 // A source as written on the command line, checked against the mesh later.
@@ -153,8 +154,9 @@ Options parse(int argc, char** argv)
       else if(a == "--output") o.output = value;
       else if(a == "--output-ply") o.output_ply = value;
       else if(a == "--rules") {
-        if(value != "vtp" && value != "exhaustive" && value != "no-rule-1" && value != "no-rules-2-3")
-          fail("--rules takes vtp, exhaustive, no-rule-1 or no-rules-2-3, not '" + value + "'");
+        if(value != "vtp" && value != "chen-han" && value != "mmp" && value != "trimming" && value != "exhaustive" &&
+           value != "no-rule-1" && value != "no-rules-2-3")
+          fail("--rules takes vtp, chen-han, mmp, trimming, exhaustive, no-rule-1 or no-rules-2-3, not '" + value + "'");
         o.rules = value;
       } else if(a == "--merge") {
         if(value != "order-free" && value != "order-preserving")
@@ -416,6 +418,7 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
                 "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"propagation_s\": %.6f, "
                 "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
                 "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
+                "\"pruned_one_angle_one_split\": %zu, \"pruned_edge_trimming\": %zu, "
                 "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
                 "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
                 options.mesh.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(), static_cast<std::size_t>(num_vertices(mesh)),
@@ -423,7 +426,8 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
                 full_field || targets.empty() ? "false" : "true",
                 s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
                 s.windows_propagated, s.peak_live_windows, s.recorded_windows, s.vertices_popped,
-                s.pruned_rule_1, s.pruned_rule_2, s.pruned_rule_3, s.pruned_vertex_check,
+                s.pruned_rule_1, s.pruned_rule_2, s.pruned_rule_3, s.pruned_one_angle_one_split,
+                s.pruned_edge_trimming, s.pruned_vertex_check,
                 s.pseudo_source_emissions, unreachable, max_distance, geodesic.memory_bytes());
   }
   return 0;
@@ -447,6 +451,9 @@ int run_with_merge(const Options& options, const Mesh& mesh, const Mesh_indices&
 
 int run_with_rules(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 {
+  if(options.rules == "chen-han") return run_with_merge<vtp::Chen_han_pruning>(options, mesh, indices);
+  if(options.rules == "mmp") return run_with_merge<vtp::Mmp_trimming>(options, mesh, indices);
+  if(options.rules == "trimming") return run_with_merge<vtp::Vtp_trimming>(options, mesh, indices);
   if(options.rules == "exhaustive") return run_with_merge<vtp::Exhaustive_pruning>(options, mesh, indices);
   if(options.rules == "no-rule-1") return run_with_merge<vtp::Without_rule_1_pruning>(options, mesh, indices);
   if(options.rules == "no-rules-2-3") return run_with_merge<vtp::Without_rules_2_3_pruning>(options, mesh, indices);

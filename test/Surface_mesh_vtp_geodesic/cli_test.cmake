@@ -98,7 +98,7 @@ elseif(CASE STREQUAL "rules_unknown")
   expect_failure("${DATA_DIR}/tetrahedron.off" --merge sorted)
   expect_failure("${DATA_DIR}/tetrahedron.off" --management edge)
 elseif(CASE STREQUAL "good_run_rule_sets")
-  foreach(rules vtp exhaustive no-rule-1 no-rules-2-3)
+  foreach(rules vtp chen-han mmp trimming exhaustive no-rule-1 no-rules-2-3)
     execute_process(COMMAND "${TOOL}" "${DATA_DIR}/tetrahedron.off" --rules ${rules} --merge order-preserving --management face
                     RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
     if(NOT rc EQUAL 0)

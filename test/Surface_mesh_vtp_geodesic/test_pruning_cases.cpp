@@ -6,11 +6,13 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_window_trimming.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace {
 
@@ -119,6 +121,96 @@ TEST(Rule_1, apex_visibility_is_straight_inside_the_interval_and_bent_outside)
   EXPECT_DOUBLE_EQ(bent.t, 1.75);
   EXPECT_DOUBLE_EQ(bent.sp, 1.);
   EXPECT_DOUBLE_EQ(bent.distance, 0.25 + std::sqrt(1.25) + std::sqrt(5.));
+}
+
+// MMP's window trimming: two windows crossing once split the overlap at their tie.
+TEST(Window_trimming, crossing_windows_are_cut_at_their_tie)
+{
+  W a = window(0, 1, 0, -1, 0, 0, 1);   // from below 0 and below 1, tied at x = 0.5
+  W b = window(0, 1, 1, -1, 0, 0, 1);
+  EXPECT_EQ(trim_window_pair(a, b, margin), Pair_outcome::keep_both);
+  EXPECT_NEAR(a.b1, 0.5, 1e-9);
+  EXPECT_NEAR(b.b0, 0.5, 1e-9);
+  EXPECT_GE(a.b1, b.b0);   // the band where rounding could decide stays covered twice
+  EXPECT_FALSE(a.exact1);
+  EXPECT_FALSE(b.exact0);
+  EXPECT_EQ(a.b0, 0.);
+  EXPECT_EQ(b.b1, 1.);
+}
+
+TEST(Window_trimming, a_window_longer_over_its_whole_interval_is_removed)
+{
+  W a = window(0, 1, 0.5, -1, 0, 0, 1);
+  W b = window(0.2, 0.8, 0.5, -1, 0.1, 0, 1);   // the same source, 0.1 farther
+  EXPECT_EQ(trim_window_pair(a, b, margin), Pair_outcome::second_removed);
+  W c = window(0.2, 0.8, 0.5, -1, 0.1, 0, 1);
+  EXPECT_EQ(trim_window_pair(c, a, margin), Pair_outcome::first_removed);
+}
+
+// The tie equation has two roots here: the near window wins in the middle.
+// The far one, outside it on both sides, cannot lose its middle and stays
+// whole; the near one, inside, keeps only the middle.
+TEST(Window_trimming, two_ties_cut_only_the_inner_window)
+{
+  W outer = window(0, 1, 0.5, -1, 0, 0, 1);
+  W inner = window(0.2, 0.8, 0.5, -0.2, 0.75, 0, 1);
+  EXPECT_EQ(trim_window_pair(outer, inner, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(outer.b0, 0.);
+  EXPECT_EQ(outer.b1, 1.);
+  // Ties where sqrt(u^2 + 1) = 0.75 + sqrt(u^2 + 0.04), u = x - 0.5: sqrt(u^2 + 0.04) = 0.265.
+  const double u = std::sqrt(0.265 * 0.265 - 0.04);
+  EXPECT_NEAR(inner.b0, 0.5 - u, 1e-9);
+  EXPECT_NEAR(inner.b1, 0.5 + u, 1e-9);
+}
+
+TEST(Window_trimming, identical_windows_keep_both)
+{
+  W a = window(0, 1, 0.3, -1, 0.2, 0, 1);
+  W b = window(0.1, 0.9, 0.3 + 1e-15, -1, 0.2, 0, 1);
+  EXPECT_EQ(trim_window_pair(a, b, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(b.b0, 0.1);
+  EXPECT_EQ(b.b1, 0.9);
+}
+
+// On random pairs (and near-identical ones) the kept parts still give the
+// pointwise minimum of the two windows everywhere.
+TEST(Window_trimming, the_minimum_distance_is_kept_everywhere)
+{
+  std::mt19937 generator(7);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  auto random_window = [&]() {
+    double x0 = uniform(generator), x1 = uniform(generator);
+    if(x1 < x0) std::swap(x0, x1);
+    return window(x0, x1, 3 * uniform(generator) - 1, -2 * uniform(generator), 0.5 * uniform(generator), 0, 1);
+  };
+  auto value = [](const W& w, double x) { return w.sigma + distance_to_source(w, x); };
+  int trimmed = 0;
+  for(int i = 0; i < 20000; ++i) {
+    const W a0 = random_window();
+    W b0 = random_window();
+    if(i % 3 == 0) {
+      const double e = std::pow(10., -1 - 15 * uniform(generator));
+      b0 = window(b0.b0, b0.b1, a0.px + e * (uniform(generator) - 0.5), a0.py - e * uniform(generator),
+                  a0.sigma + e * (uniform(generator) - 0.5), 0, 1);
+    }
+    W a = a0, b = b0;
+    const Pair_outcome o = trim_window_pair(a, b, margin);
+    const bool a_kept = o != Pair_outcome::first_removed, b_kept = o != Pair_outcome::second_removed;
+    if(!a_kept || !b_kept || a.b0 != a0.b0 || a.b1 != a0.b1 || b.b0 != b0.b0 || b.b1 != b0.b1) ++trimmed;
+    ASSERT_TRUE(!a_kept || (a.b0 >= a0.b0 && a.b1 <= a0.b1 && a.b0 < a.b1));
+    ASSERT_TRUE(!b_kept || (b.b0 >= b0.b0 && b.b1 <= b0.b1 && b.b0 < b.b1));
+    const double lo = std::min(a0.b0, b0.b0), hi = std::max(a0.b1, b0.b1);
+    for(int k = 0; k <= 100; ++k) {
+      const double x = lo + (hi - lo) * k / 100;
+      double before = inf, after = inf;
+      if(x >= a0.b0 && x <= a0.b1) before = std::min(before, value(a0, x));
+      if(x >= b0.b0 && x <= b0.b1) before = std::min(before, value(b0, x));
+      if(a_kept && x >= a.b0 && x <= a.b1) after = std::min(after, value(a0, x));
+      if(b_kept && x >= b.b0 && x <= b.b1) after = std::min(after, value(b0, x));
+      ASSERT_LE(after, before + 1e-10 * before) << "pair " << i << " at x = " << x;
+    }
+  }
+  EXPECT_GT(trimmed, 5000);
 }
 
 } // namespace

@@ -31,7 +31,9 @@ template <class V>
 class Rule_set : public ::testing::Test {};
 
 typedef ::testing::Types<Vtp, Variant<vtp::Exhaustive_pruning>, Variant<vtp::Without_rule_1_pruning>,
-                         Variant<vtp::Without_rules_2_3_pruning>, Variant<vtp::Vtp_pruning, vtp::Order_preserving_merge>,
+                         Variant<vtp::Without_rules_2_3_pruning>, Variant<vtp::Chen_han_pruning>,
+                         Variant<vtp::Mmp_trimming>, Variant<vtp::Vtp_trimming>,
+                         Variant<vtp::Vtp_pruning, vtp::Order_preserving_merge>,
                          Variant<vtp::Vtp_pruning, vtp::Order_free_merge, vtp::Face_sorted_management>,
                          Variant<vtp::Vtp_pruning, vtp::Order_preserving_merge, vtp::Face_sorted_management> >
   Rule_sets;
@@ -107,13 +109,16 @@ TYPED_TEST(Rule_set, the_rule_switches_are_real)
   EXPECT_EQ(s.pruned_rule_1 > 0, Rules::rule_1);
   EXPECT_EQ(s.pruned_rule_2 > 0, Rules::rules_2_3);
   EXPECT_EQ(s.pruned_rule_3 > 0, Rules::rules_2_3);
-  EXPECT_GT(s.pruned_vertex_check, 0u);
+  EXPECT_EQ(s.pruned_vertex_check > 0, Rules::checking_with_vertices);
+  EXPECT_EQ(s.pruned_one_angle_one_split > 0, Rules::one_angle_one_split);
+  EXPECT_EQ(s.pruned_edge_trimming > 0, Rules::edge_trimming);
 
   Geodesic<Vtp> reference(*m);
   reference.add_source(vertex_descriptor(0));
   reference.propagate();
   const vtp::Statistics& r = reference.statistics();
-  if(!Rules::rule_1 || !Rules::rules_2_3) EXPECT_GT(s.windows_propagated, r.windows_propagated);
+  // Without VTP's rules more windows go on (trimming keeps every edge's windows, which may prune more).
+  if((!Rules::rule_1 || !Rules::rules_2_3) && !Rules::edge_trimming) EXPECT_GT(s.windows_propagated, r.windows_propagated);
   if(Rules::exhaustive) EXPECT_LE(s.windows_propagated, r.windows_propagated);
   // The merger and the management change the order of windows, hence what is pruned.
   if(TypeParam::Merge::order_preserving || TypeParam::Management::face_sorted)

@@ -78,7 +78,9 @@ public:
 
   /// The predicate every pruning decision goes through: `bool shorter(FT a, FT b) const`,
   /// true if a path of length `a` is shorter than one of length `b` by more than rounding, and
-  /// `bool shorter_via(FT a, FT s, FT b) const`, the same for `a + sqrt(s)`. A window is pruned only
+  /// `bool shorter_via(FT a, FT s, FT b) const`, the same for `a + sqrt(s)`, and
+  /// `FT tie_width(FT b) const`, the largest amount by which a length may fall below `b` and still
+  /// tie with it (window trimming cuts where one window is shorter by more). A window is pruned only
   /// where it returns true, so a model may answer false wherever it is unsure (a filtered
   /// predicate's safe branch): that prunes less and costs time, never correctness. It must answer
   /// true for clear wins, which also stop windows from going round a closed surface.

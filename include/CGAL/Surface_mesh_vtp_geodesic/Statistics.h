@@ -31,6 +31,10 @@ struct Statistics
   std::size_t pruned_rule_2 = 0;
   /// windows removed by Rule 3 (pairwise checks where two lists merge)
   std::size_t pruned_rule_3 = 0;
+  /// window parts removed by one angle one split (`Chen_han_pruning`) before propagation
+  std::size_t pruned_one_angle_one_split = 0;
+  /// windows cut or removed by window trimming (`Mmp_trimming`, `Vtp_trimming`)
+  std::size_t pruned_edge_trimming = 0;
   /// windows removed by checking with vertices (Case 12)
   std::size_t pruned_vertex_check = 0;
   /// windows entirely beyond `maximum_distance`

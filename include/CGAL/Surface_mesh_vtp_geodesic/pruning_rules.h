@@ -30,6 +30,14 @@ struct Vtp_pruning
   static constexpr bool rules_2_3 = true;
   /// the pairwise checks compare every pair, not only neighbouring windows
   static constexpr bool exhaustive = false;
+  /// checking with vertices (Case 12, the ICH filter)
+  static constexpr bool checking_with_vertices = true;
+  /// Chen-Han's one angle one split: the window that reached the apex of a
+  /// face first through an edge bars the rays of later ones from crossing its path
+  static constexpr bool one_angle_one_split = false;
+  /// MMP's window trimming: every edge keeps the windows that reached it, and
+  /// overlapping windows are cut where their distances tie
+  static constexpr bool edge_trimming = false;
   static const char* name() { return "vtp"; }
 };
 
@@ -45,6 +53,9 @@ struct Exhaustive_pruning
   static constexpr bool rule_1 = true;
   static constexpr bool rules_2_3 = true;
   static constexpr bool exhaustive = true;
+  static constexpr bool checking_with_vertices = true;
+  static constexpr bool one_angle_one_split = false;
+  static constexpr bool edge_trimming = false;
   static const char* name() { return "exhaustive"; }
 };
 
@@ -58,6 +69,9 @@ struct Without_rule_1_pruning
   static constexpr bool rule_1 = false;
   static constexpr bool rules_2_3 = true;
   static constexpr bool exhaustive = false;
+  static constexpr bool checking_with_vertices = true;
+  static constexpr bool one_angle_one_split = false;
+  static constexpr bool edge_trimming = false;
   static const char* name() { return "no-rule-1"; }
 };
 
@@ -71,7 +85,66 @@ struct Without_rules_2_3_pruning
   static constexpr bool rule_1 = true;
   static constexpr bool rules_2_3 = false;
   static constexpr bool exhaustive = false;
+  static constexpr bool checking_with_vertices = true;
+  static constexpr bool one_angle_one_split = false;
+  static constexpr bool edge_trimming = false;
   static const char* name() { return "no-rules-2-3"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  VTP-CH (Qin et al. 2016, Section 6.2): the vertex-sorted engine with the
+  rules of the ICH algorithm (Xin and Wang 2009) instead of Rules 1-3:
+  Chen and Han's one angle one split and checking with vertices.  The first
+  window to reach the apex C of a face through an edge AB with the shortest
+  distance so far "occupies" that angle; a later window through AB that
+  reaches C no shorter is cut where its rays would cross the occupant's path
+  to C, which leaves it one child unless it straddles that path.
+*/
+struct Chen_han_pruning
+{
+  static constexpr bool rule_1 = false;
+  static constexpr bool rules_2_3 = false;
+  static constexpr bool exhaustive = false;
+  static constexpr bool checking_with_vertices = true;
+  static constexpr bool one_angle_one_split = true;
+  static constexpr bool edge_trimming = false;
+  static const char* name() { return "chen-han"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  VTP-MMP (Qin et al. 2016, Section 6.2): the vertex-sorted engine with the
+  rule of the MMP algorithm (Surazhsky et al. 2005, Section 3.3) instead of
+  Rules 1-3 and checking with vertices: every edge keeps the windows that
+  reached it, and a new window and an overlapping one are trimmed where their
+  distances tie, a root of MMP's quadratic.  More memory, as in MMP.
+*/
+struct Mmp_trimming
+{
+  static constexpr bool rule_1 = false;
+  static constexpr bool rules_2_3 = false;
+  static constexpr bool exhaustive = false;
+  static constexpr bool checking_with_vertices = false;
+  static constexpr bool one_angle_one_split = false;
+  static constexpr bool edge_trimming = true;
+  static const char* name() { return "mmp"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  VTP-Trimming (Qin et al. 2016, Section 6.2): `Vtp_pruning` with MMP's
+  window trimming (see `Mmp_trimming`) in place of Rules 2 and 3.
+*/
+struct Vtp_trimming
+{
+  static constexpr bool rule_1 = true;
+  static constexpr bool rules_2_3 = false;
+  static constexpr bool exhaustive = false;
+  static constexpr bool checking_with_vertices = true;
+  static constexpr bool one_angle_one_split = false;
+  static constexpr bool edge_trimming = true;
+  static const char* name() { return "trimming"; }
 };
 
 /*!

@@ -22,9 +22,12 @@ namespace internal {
 template <class FT>
 struct Distance_margin
 {
-  FT one_minus_eps;
-  explicit Distance_margin(const FT& relative_tolerance) : one_minus_eps(FT(1) - relative_tolerance) {}
+  FT eps, one_minus_eps;
+  explicit Distance_margin(const FT& relative_tolerance)
+    : eps(relative_tolerance), one_minus_eps(FT(1) - relative_tolerance) {}
   bool shorter(const FT& a, const FT& b) const { return a < b * one_minus_eps; }
+  // The largest amount by which a may be below b >= 0 and still tie with it.
+  FT tie_width(const FT& b) const { return b * eps; }
   // "a + sqrt(squared) is shorter than b", without the square root.
   bool shorter_via(const FT& a, const FT& squared, const FT& b) const
   {

@@ -31,6 +31,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_window_trimming.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
 #include <CGAL/number_type_basic.h>
@@ -130,6 +131,14 @@ public:
     m_face_queue = Vertex_queue();
     m_geodesic_update.clear();
     m_emissions.clear();
+    if(Rules::one_angle_one_split) {
+      m_occupant_distance.assign(nh, infinity());
+      m_occupant_point.assign(nh, FT(0));
+    }
+    if(Rules::edge_trimming) {
+      m_edge_windows.resize(nh);
+      for(std::vector<Window>& e : m_edge_windows) e.clear();
+    }
     m_is_target.assign(nv, 0);
     m_targets_left = 0;
     for(Index t : request.stop_vertices)
@@ -196,8 +205,12 @@ public:
     const std::size_t per_face = m_visited.capacity() + m_visit_epoch.capacity() * sizeof(std::size_t);
     const std::size_t per_halfedge = m_pending.capacity() * sizeof(Window_list) + m_is_listed_pending.capacity() +
                                      m_pending_halfedges.capacity() * sizeof(Index);
-    return per_vertex + per_face + per_halfedge + m_arena.memory_bytes() +
-           m_output.capacity() * sizeof(Window) + m_apex.capacity() * sizeof(Apex_visibility<FT>);
+    std::size_t per_edge = (m_occupant_distance.capacity() + m_occupant_point.capacity()) * sizeof(FT) +
+                           m_edge_windows.capacity() * sizeof(std::vector<Window>);
+    for(const std::vector<Window>& e : m_edge_windows) per_edge += e.capacity() * sizeof(Window);
+    return per_vertex + per_face + per_halfedge + per_edge + m_arena.memory_bytes() +
+           m_output.capacity() * sizeof(Window) + m_apex.capacity() * sizeof(Apex_visibility<FT>) +
+           m_barrier.capacity() * sizeof(std::pair<bool, FT>);
   }
 
 private:
@@ -359,7 +372,12 @@ private:
       w.exact0 = w.exact1 = true;
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       const FT db = (*m_distance)[b], da = (*m_distance)[a];
-      if(m_margin.shorter(db + L, w.distance_at_b1()) || m_margin.shorter(da + L, w.distance_at_b0())) { ++m_stats->pruned_vertex_check; continue; }
+      if(Rules::checking_with_vertices &&
+         (m_margin.shorter(db + L, w.distance_at_b1()) || m_margin.shorter(da + L, w.distance_at_b0()))) {
+        ++m_stats->pruned_vertex_check;
+        continue;
+      }
+      if(Rules::edge_trimming && !survives_trimming(w, target)) continue;
       ++m_stats->windows_from_pseudo_sources;
       m_output.clear();
       m_output.push_back(w);
@@ -392,6 +410,7 @@ private:
       w.k0 = -infinity(); w.k1 = infinity();
       w.exact0 = w.exact1 = false;
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
+      if(Rules::edge_trimming && !survives_trimming(w, target)) continue;
       ++m_stats->windows_from_pseudo_sources;
       m_output.clear();
       m_output.push_back(w);
@@ -440,6 +459,7 @@ private:
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
       if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; }
+      if(Rules::one_angle_one_split) m_barrier.push_back(occupy_apex(h, a));
     }
     update_distance(vc, best, best_source);
 
@@ -449,6 +469,7 @@ private:
       const Index target = left ? left_target : right_target;
       if(target == null_index) continue;
       begin_output(h, left);
+      m_frame.target = target;
       std::size_t k = 0;
       for(const std::pair<Index, Pencil>& e : m_visibility) {
         if(e.second == Pencil::none) continue;
@@ -461,26 +482,50 @@ private:
           if(x1 > x0) emit_part(w, x0, x1, false, true);
           continue;
         }
-        const Apex_visibility<FT>& a = m_apex[k++];
+        const Apex_visibility<FT>& a = m_apex[k];
         const FT& t = a.t;
-        // Windows tied with the best one at C are not cut (see the margin).
-        const bool cut = Rules::rule_1 && m_margin.shorter(best, a.distance);
+        // The rays of w may not cross the segment from S to C: Rule 1 with
+        // the list's separating point, or the occupant's path (one angle one
+        // split).  Windows tied with the best one at C are not cut (see the margin).
+        const bool cut = Rules::one_angle_one_split ? m_barrier[k].first
+                                                    : Rules::rule_1 && m_margin.shorter(best, a.distance);
+        const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
+        std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
+        ++k;
         if(left) {
           const FT end = (std::min)(w.b1, t);
-          const FT l1 = cut ? (std::min)(end, separating_point) : end;
-          if(l1 < end && end > w.b0) ++m_stats->pruned_rule_1;
+          const FT l1 = cut ? (std::min)(end, S) : end;
+          if(l1 < end && end > w.b0) ++pruned;
           if(l1 > w.b0) emit_part(w, w.b0, l1, l1 == t);
         } else {
           const FT begin = (std::max)(w.b0, t);
-          const FT r0 = cut ? (std::max)(begin, separating_point) : begin;
-          if(r0 > begin && begin < w.b1) ++m_stats->pruned_rule_1;
+          const FT r0 = cut ? (std::max)(begin, S) : begin;
+          if(r0 > begin && begin < w.b1) ++pruned;
           if(w.b1 > r0) emit_part(w, r0, w.b1, r0 == t);
         }
       }
       deliver(target, left ? Side::left : Side::right);
     }
     m_apex.clear();
+    m_barrier.clear();
     m_arena.release_list(list);
+  }
+
+  // One angle one split (Chen and Han 1990): the shortest path to the apex C
+  // through the halfedge h seen so far occupies the angle at C; the rays of
+  // a later window that reaches C no shorter may not cross that path.  Its
+  // segment from S to C is a real path, shorter at every point than such a
+  // ray, so this is Rule 1's argument with the occupant for w_s.  Returns
+  // whether to cut w, and where its rays must not cross.
+  std::pair<bool, FT> occupy_apex(Index h, const Apex_visibility<FT>& a)
+  {
+    FT& occupant = m_occupant_distance[h];
+    if(a.distance < occupant) {
+      occupant = a.distance;
+      m_occupant_point[h] = a.sp;
+      return std::make_pair(false, a.sp);
+    }
+    return std::make_pair(m_margin.shorter(occupant, a.distance), m_occupant_point[h]);
   }
 
   // The output frame of the left (AC, origin A) or right (CB, origin C) edge
@@ -564,11 +609,49 @@ private:
     n.k1 = o.key_offset + x1;
     n.exact0 = n.exact1 = true;
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
-    if(is_dominated_by_vertices(n, o.length, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
+    if(Rules::checking_with_vertices &&
+       is_dominated_by_vertices(n, o.length, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
       ++m_stats->pruned_vertex_check;
       return;
     }
+    if(Rules::edge_trimming && !survives_trimming(n, o.target)) return;
     push_checked(n);
+  }
+
+  // MMP's window trimming: the windows that reached the edge of `target`
+  // (from either side, in the frame of its lower halfedge) and the new
+  // window `n` (in the frame of target) are trimmed against each other.  The
+  // kept copies only serve the trimming: windows already waiting or
+  // propagated are not changed, so some overlap survives (MMP updates them).
+  bool survives_trimming(Window& n, Index target)
+  {
+    const Index opposite = m_mesh.opposite_halfedge[target];
+    const bool lower = opposite == null_index || target < opposite;
+    const FT L = m_mesh.length[target];
+    std::vector<Window>& kept = m_edge_windows[lower ? target : opposite];
+    Window c = n;
+    if(!lower) mirror(c, L);
+    for(std::size_t i = 0; i < kept.size();) {
+      const Pair_outcome o = trim_window_pair(kept[i], c, m_margin);
+      if(o == Pair_outcome::second_removed) { ++m_stats->pruned_edge_trimming; return false; }
+      if(o == Pair_outcome::first_removed) { kept[i] = kept.back(); kept.pop_back(); continue; }
+      ++i;
+    }
+    kept.push_back(c);
+    if(!lower) mirror(c, L);
+    if(c.b0 != n.b0 || c.b1 != n.b1) ++m_stats->pruned_edge_trimming;
+    if(c.b0 != n.b0) { n.b0 = c.b0; n.d0 = distance_to_source(n, n.b0); n.exact0 = false; }
+    if(c.b1 != n.b1) { n.b1 = c.b1; n.d1 = distance_to_source(n, n.b1); n.exact1 = false; }
+    return true;
+  }
+
+  // The same window in the frame of the opposite halfedge of an edge of length L.
+  static void mirror(Window& w, const FT& L)
+  {
+    const FT b0 = L - w.b1, b1 = L - w.b0, d0 = w.d1;
+    w.b0 = b0; w.b1 = b1;
+    w.d1 = w.d0; w.d0 = d0;
+    w.px = L - w.px; w.py = -w.py;
   }
 
   // Distances only grow along a window's rays: one whose nearest point is
@@ -712,6 +795,7 @@ private:
   struct Output_frame
   {
     bool left;
+    Index target;               // the halfedge the output goes to
     FT length, min_length;
     FT ox, oy, ux, uy;          // origin and x axis of the output frame in the input frame
     FT key_offset;              // position of the input edge on the boundary path
@@ -747,10 +831,13 @@ private:
   Vertex_queue m_face_queue;   // FTP: faces keyed by the distance to their apex
   std::deque<std::pair<Index, Window_list> > m_geodesic_update;
   std::vector<Index> m_emissions;
+  std::vector<FT> m_occupant_distance, m_occupant_point;   // one angle one split, per halfedge
+  std::vector<std::vector<Window> > m_edge_windows;        // window trimming, per edge (lower halfedge)
 
   // Scratch buffers, kept to avoid allocations in the hot loop.
   std::vector<std::pair<Index, Pencil> > m_visibility;
   std::vector<Apex_visibility<FT> > m_apex;
+  std::vector<std::pair<bool, FT> > m_barrier;   // one angle one split: cut, and where
   std::vector<Window> m_output;
   Output_frame m_frame;
 };

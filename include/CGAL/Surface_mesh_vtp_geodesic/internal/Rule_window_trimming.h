@@ -1,0 +1,126 @@
+// Copyright (c) 2026 The Surface_mesh_vtp_geodesic authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : The Surface_mesh_vtp_geodesic developers
+//
+// MMP's window trimming (Surazhsky et al. 2005, Section 3.3), the rule of the
+// VTP-MMP and VTP-Trimming variants: two windows on one edge that overlap
+// keep, each, only the part of the overlap where it is not the longer one.
+//
+// The distance of a window along its edge is sigma + |x - p|; two of them tie
+// where |x - p0| + sigma0 = |x - p1| + sigma1, which squares twice into MMP's
+// quadratic.  That quadratic can have two roots in the overlap (a line can
+// cut one branch of a hyperbola twice), so the overlap is split at every root
+// and the sign taken on each piece; a window loses the pieces at its own ends
+// only, as a window stays one interval.
+//
+// Soundness is pointwise: where a window is cut, the other window, itself a
+// real path, is shorter.  A shortest path is never strictly beaten, so never
+// cut.  As for every rule of the package, "shorter" means by more than the
+// comparison's tie width: the cut is at the root of the equation with sigma1
+// raised by that width, not at the tie itself, and both windows keep the
+// band around the tie where rounding could decide.
+
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_WINDOW_TRIMMING_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_WINDOW_TRIMMING_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
+#include <CGAL/number_type_basic.h>   // CGAL::sqrt and to_double of the basic number types
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+
+namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+// The roots in (l, r) of  |x - p0| + sigma0 = |x - p1| + sigma1  for the
+// sources p0 = (v.px, v.py), p1 = (u.px, u.py), sigma0 = v.sigma and
+// sigma1 = u.sigma + shift, in increasing order; returns how many.  Roots of
+// the squared equation that do not solve this one are harmless: the caller
+// takes the sign on every piece.
+template <class FT>
+int tie_points(const Window<FT>& v, const Window<FT>& u, const FT& shift, const FT& l, const FT& r, FT roots[2])
+{
+  // MMP's coefficients, with x measured from the middle of the overlap.
+  const FT c = (l + r) / 2;
+  const FT s0x = v.px - c, s1x = u.px - c;
+  const FT n0 = s0x * s0x + v.py * v.py, n1 = s1x * s1x + u.py * u.py;
+  const FT alpha = s1x - s0x, beta = u.sigma + shift - v.sigma;
+  const FT gamma = n0 - n1 - beta * beta;
+  const FT A = alpha * alpha - beta * beta;
+  const FT B = gamma * alpha + FT(2) * s1x * beta * beta;
+  const FT C = gamma * gamma / FT(4) - n1 * beta * beta;
+
+  FT x[2];
+  int found = 0;
+  const FT scale = (std::max)(CGAL::abs(B), CGAL::abs(A) * (r - l));
+  if(!(CGAL::abs(A) * (r - l) > FT(1e-14) * scale)) {
+    if(B != FT(0)) x[found++] = -C / B;   // linear: A vanishes
+  } else {
+    const FT disc = B * B - FT(4) * A * C;
+    if(disc >= FT(0)) {
+      const FT q = -(B + (B < FT(0) ? -CGAL::sqrt(disc) : CGAL::sqrt(disc))) / FT(2);
+      x[found++] = q / A;
+      if(q != FT(0)) x[found++] = C / q;
+    }
+  }
+  int n = 0;
+  for(int i = 0; i < found; ++i) {
+    const FT xi = x[i] + c;
+    if(xi > l && xi < r) roots[n++] = xi;
+  }
+  if(n == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
+  if(n == 2 && !(roots[1] > roots[0])) n = 1;
+  return n;
+}
+
+// Cuts from `v` the pieces of the overlap [l, r] at its ends where `u` is
+// shorter by more than the tie width.  Returns true if nothing of v is left.
+template <class FT, class Comparison>
+bool trim_where_longer(Window<FT>& v, const Window<FT>& u, const FT& l, const FT& r, const Comparison& comparison)
+{
+  const bool at_start = !(l > v.b0), at_end = !(r < v.b1);
+  if(!at_start && !at_end) return false;   // u inside v: v stays one interval
+  const FT shift = comparison.tie_width((std::max)(distance_at(v, l), distance_at(v, r)));
+  FT cuts[4];
+  cuts[0] = l;
+  const int n = tie_points(v, u, shift, l, r, cuts + 1);
+  cuts[n + 1] = r;
+  // Does v lose on piece i?  (Convexity puts v's distance on [l, r] below the
+  // larger end, so `shift` is at least the tie width anywhere in between.)
+  auto loses = [&](int i) {
+    const FT m = (cuts[i] + cuts[i + 1]) / 2;
+    return u.sigma + distance_to_source(u, m) + shift < v.sigma + distance_to_source(v, m);
+  };
+  int first = 0, last = n;   // the pieces v keeps
+  if(at_start) while(first <= n && loses(first)) ++first;
+  if(first > n && at_end) return true;
+  if(at_end) while(last >= first && loses(last)) --last;
+  if(first > 0) { v.b0 = cuts[first]; v.d0 = distance_to_source(v, v.b0); v.exact0 = false; }
+  if(last < n) { v.b1 = cuts[last + 1]; v.d1 = distance_to_source(v, v.b1); v.exact1 = false; }
+  return false;
+}
+
+// Trims two windows on the same edge (in the same frame) against each other.
+template <class FT, class Comparison>
+Pair_outcome trim_window_pair(Window<FT>& a, Window<FT>& b, const Comparison& comparison)
+{
+  FT l = (std::max)(a.b0, b.b0), r = (std::min)(a.b1, b.b1);
+  if(!(l < r)) return Pair_outcome::keep_both;
+  if(trim_where_longer(b, a, l, r, comparison)) return Pair_outcome::second_removed;
+  l = (std::max)(a.b0, b.b0); r = (std::min)(a.b1, b.b1);
+  if(!(l < r)) return Pair_outcome::keep_both;
+  if(trim_where_longer(a, b, l, r, comparison)) return Pair_outcome::first_removed;
+  return Pair_outcome::keep_both;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_WINDOW_TRIMMING_H
