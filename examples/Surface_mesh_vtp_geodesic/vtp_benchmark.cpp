@@ -76,12 +76,10 @@ Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int
 
 // One variant: best time of `repeat` vertex-only runs, and its counters;
 // returns the time.  Times are relative to `base_time` (0: this is the base).
-template <class Rules, class Merge = CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge,
-          class Management = CGAL::Surface_mesh_vtp_geodesics_3::Vertex_sorted_management>
-double print_variant(const char* name, const Mesh& mesh, vertex_descriptor s, int repeat,
-                     const std::vector<double>* reference, double diagonal, double base_time)
+template <class Traits>
+double print_traits(const char* name, const Mesh& mesh, vertex_descriptor s, int repeat,
+                    const std::vector<double>* reference, double diagonal, double base_time)
 {
-  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, Rules, Merge, Management> Traits;
   double best = 1e300;
   CGAL::Surface_mesh_vtp_geodesics_3::Statistics stats;
   std::size_t memory = 0;
@@ -105,6 +103,15 @@ double print_variant(const char* name, const Mesh& mesh, vertex_descriptor s, in
               stats.pruned_one_angle_one_split, stats.pruned_edge_trimming, stats.pruned_vertex_check, err,
               mismatched ? " (reachability differs!)" : "");
   return best;
+}
+
+template <class Rules, class Merge = CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge,
+          class Management = CGAL::Surface_mesh_vtp_geodesics_3::Vertex_sorted_management>
+double print_variant(const char* name, const Mesh& mesh, vertex_descriptor s, int repeat,
+                     const std::vector<double>* reference, double diagonal, double base_time)
+{
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, Rules, Merge, Management> Traits;
+  return print_traits<Traits>(name, mesh, s, repeat, reference, diagonal, base_time);
 }
 
 // The vertex whose distance is the median of the finite ones.
@@ -229,6 +236,8 @@ int main(int argc, char** argv)
     print_variant<vtp::Vtp_pruning, vtp::Order_preserving_merge, vtp::Face_sorted_management>("opftp", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Without_rule_1_pruning>("no-rule-1", mesh, s, repeat, &ref, diagonal, base);
     print_variant<vtp::Without_rules_2_3_pruning>("no-rules-2-3", mesh, s, repeat, &ref, diagonal, base);
+    print_traits<CGAL::Surface_mesh_vtp_geodesic_filtered_traits<Smvg_example::Kernel> >("vtp-filtered", mesh, s, repeat,
+                                                                                          &ref, diagonal, base);
     if(smsp) std::printf("%-16s %10.4f %10.2f\n", "(SMSP)", reference.time_s, reference.time_s / base);
     return 0;
   }
