@@ -138,6 +138,23 @@ TEST(Window_trimming, crossing_windows_are_cut_at_their_tie)
   EXPECT_EQ(b.b1, 1.);
 }
 
+// Equal sigmas: the tie is a double root of MMP's quadratic, whose
+// discriminant, expanded, loses its sign to rounding (couplingdown.off, the
+// trimming variants 1.4e-4 x diagonal too long before the factored form).
+TEST(Window_trimming, equal_sigmas_are_cut_at_the_bisector)
+{
+  W k = window(0.051921180136048933, 0.11163490070179664, 0.12716526004192585, -0.020690011564292607, 0, 0, 1);
+  W c = window(0, 0.083619852418748725, 0.12553052755596467, -0.024564666007673906, 0, 0, 1);
+  const W k0 = k, c0 = c;
+  EXPECT_EQ(trim_window_pair(k, c, margin), Pair_outcome::keep_both);
+  // The windows meet where the bisector of their sources crosses the edge.
+  const double tie = c.b1;
+  EXPECT_NEAR(k.b0, tie, 1e-9);
+  EXPECT_NEAR(distance_to_source(k0, tie), distance_to_source(c0, tie), 1e-9);
+  EXPECT_GT(tie, 0.07);
+  EXPECT_LT(tie, 0.075);
+}
+
 TEST(Window_trimming, a_window_longer_over_its_whole_interval_is_removed)
 {
   W a = window(0, 1, 0.5, -1, 0, 0, 1);

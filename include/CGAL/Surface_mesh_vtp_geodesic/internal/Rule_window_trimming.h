@@ -50,9 +50,13 @@ int tie_points(const Window<FT>& v, const Window<FT>& u, const FT& shift, const 
   const FT n0 = s0x * s0x + v.py * v.py, n1 = s1x * s1x + u.py * u.py;
   const FT alpha = s1x - s0x, beta = u.sigma + shift - v.sigma;
   const FT gamma = n0 - n1 - beta * beta;
-  const FT A = alpha * alpha - beta * beta;
+  const FT A = (alpha - beta) * (alpha + beta);
   const FT B = gamma * alpha + FT(2) * s1x * beta * beta;
   const FT C = gamma * gamma / FT(4) - n1 * beta * beta;
+  // B^2 - 4AC factored: its expanded form cancels terms of size (gamma alpha)^2
+  // and loses the sign when beta is small (two equal sigmas give a double root).
+  const FT e = gamma + FT(2) * alpha * s1x;
+  const FT disc = beta * beta * (e * e + FT(4) * A * u.py * u.py);
 
   FT x[2];
   int found = 0;
@@ -60,7 +64,6 @@ int tie_points(const Window<FT>& v, const Window<FT>& u, const FT& shift, const 
   if(!(CGAL::abs(A) * (r - l) > FT(1e-14) * scale)) {
     if(B != FT(0)) x[found++] = -C / B;   // linear: A vanishes
   } else {
-    const FT disc = B * B - FT(4) * A * C;
     if(disc >= FT(0)) {
       const FT q = -(B + (B < FT(0) ? -CGAL::sqrt(disc) : CGAL::sqrt(disc))) / FT(2);
       x[found++] = q / A;
