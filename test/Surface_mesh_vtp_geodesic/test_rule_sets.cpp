@@ -181,42 +181,4 @@ TEST(Path_length_comparison, undecided_comparisons_keep_the_distances_exact)
   EXPECT_GT(safe_windows, pruned_windows);
 }
 
-// The filtered model: interval comparisons, the safe branch where uncertain.
-// With its default error bound it prunes what the default margin prunes,
-// give or take the decisions near the margin; with a very wide one (the test
-// switch) it takes the safe branch on every near-tie: still exact, more windows.
-TEST(Filtered_traits, distances_are_exact_and_uncertain_decisions_prune_nothing)
-{
-  typedef CGAL::Surface_mesh_vtp_geodesic_filtered_traits<K> Filtered;
-  std::size_t filtered_windows = 0, safe_windows = 0, default_windows = 0, all_uncertain = 0, all_forced = 0;
-  for(const char* name : { "elephant.off", "geosphere.off", "mushroom.off", "degtri_sliding.off", "b9_mesh.off" }) {
-    std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
-    ASSERT_TRUE(m) << name;
-    const vertex_descriptor s = first_non_isolated_vertex(*m);
-    std::size_t uncertain = 0, forced = 0;
-    CGAL::Surface_mesh_vtp_geodesic<Mesh, Filtered> filtered(*m, Filtered(&uncertain));
-    CGAL::Surface_mesh_vtp_geodesic<Mesh, Filtered> safe(*m, Filtered(&forced, 1e-5));
-    Geodesic<Vtp> reference(*m);
-    for(auto* g : { &filtered, &safe }) { g->add_source(s); g->propagate(); }
-    reference.add_source(s);
-    reference.propagate();
-    const std::vector<double> exact = smsp_distances(*m, s);
-    std::vector<double> d, e;
-    for(vertex_descriptor v : vertices(*m)) { d.push_back(filtered.distance(v)); e.push_back(safe.distance(v)); }
-    const double tolerance = 1e-12 * bbox_diagonal(*m);
-    EXPECT_TRUE(distances_match(d, exact, tolerance)) << name;
-    EXPECT_TRUE(distances_match(e, exact, tolerance)) << name;
-    EXPECT_GE(forced, uncertain) << name;   // the tiny degtri_sliding has exact ties only
-    all_uncertain += uncertain;
-    all_forced += forced;
-    filtered_windows += filtered.statistics().windows_propagated;
-    safe_windows += safe.statistics().windows_propagated;
-    default_windows += reference.statistics().windows_propagated;
-  }
-  EXPECT_GT(all_forced, all_uncertain);
-  EXPECT_GT(safe_windows, filtered_windows);
-  // Certain wins are (almost) the default margin's wins.
-  EXPECT_NEAR(double(filtered_windows), double(default_windows), 0.01 * double(default_windows));
-}
-
 } // namespace

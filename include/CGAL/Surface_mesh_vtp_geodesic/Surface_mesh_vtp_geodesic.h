@@ -7,6 +7,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic_traits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/parameters.h>
@@ -101,9 +102,16 @@ public:
   };
   /// @}
 
-  static_assert(std::is_floating_point<FT>::value,
-                "Surface_mesh_vtp_geodesic: the traits' FT must be a floating-point type "
-                "(use Epick or Simple_cartesian<double>)");
+  // Exact number types cannot run the propagation: it compares lengths that tie
+  // exactly at every vertex a ray passes through, and proving a tie between
+  // square-root expressions of unfolding depth k takes 2^k-degree root bounds
+  // (see the manual, "Choosing a Rule Set and a Kernel").
+  static_assert(!std::is_same<typename Algebraic_structure_traits<FT>::Is_exact, Tag_true>::value,
+                "Surface_mesh_vtp_geodesic: the traits' FT must be a floating-point type with a square root "
+                "(double, long double or CGAL::Gmpfr: use Epick, Simple_cartesian<double>, "
+                "Simple_cartesian<long double> or Simple_cartesian<Gmpfr>)");
+  static_assert(!std::is_same<typename Algebraic_structure_traits<FT>::Sqrt, Null_functor>::value,
+                "Surface_mesh_vtp_geodesic: the traits' FT must have a square root");
   static_assert(std::is_same<decltype(Geom_traits::Pruning_rules::rule_1), const bool>::value,
                 "Surface_mesh_vtp_geodesic: the traits' Pruning_rules must be a rule set tag of pruning_rules.h");
 
@@ -220,7 +228,7 @@ public:
   {
     namespace vtp_np = Surface_mesh_vtp_geodesics_3::internal_np;
     m_request.maximum_distance = parameters::choose_parameter(
-      parameters::get_parameter(np, vtp_np::maximum_distance), std::numeric_limits<FT>::infinity());
+      parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>());
     m_request.record_windows = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::record_windows), true);
     m_request.stop_vertices.clear();
     add_stop_vertices(parameters::get_parameter(np, vtp_np::stop_vertices));

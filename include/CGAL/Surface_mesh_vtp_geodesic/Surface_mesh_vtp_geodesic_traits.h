@@ -9,6 +9,7 @@
 
 #include <CGAL/Surface_mesh_vtp_geodesic/pruning_rules.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/number_type_basic.h>   // CGAL::sqrt and to_double of the basic number types
 #include <CGAL/number_utils.h>
 
@@ -73,8 +74,10 @@ private:
 
   The default traits class of `CGAL::Surface_mesh_vtp_geodesic`.  It derives
   from the kernel `K` and adds the package's functors and tolerances.
-  `K::FT` must support `CGAL::sqrt` (any floating-point kernel such as
-  `Exact_predicates_inexact_constructions_kernel` or `Simple_cartesian<double>`).
+  `K::FT` must be a floating-point number type with `CGAL::sqrt`: `double`
+  (`Exact_predicates_inexact_constructions_kernel`, `Simple_cartesian<double>`),
+  `long double` or `CGAL::Gmpfr`.  The length and distance tolerances are set
+  for `double` and scale with the precision of `FT`.
 
   \tparam K a model of `Kernel`
   \tparam PruningRules the rule set tag; `Surface_mesh_vtp_geodesics_3::Vtp_pruning` by default
@@ -112,18 +115,20 @@ public:
 
   /// \name Tolerances
   /// All tolerances of the package, each relative to a length of the mesh.
+  /// The window length and distance tolerances are given for `double` and
+  /// multiplied by the machine epsilon of `FT` over that of `double`.
   /// @{
 
   /// A window shorter than this fraction of its edge carries a pencil of
   /// rays too thin to matter (the distance error of dropping it is of the
   /// order of the square of its width) and is not propagated.
-  static double relative_window_length_tolerance() { return 1e-12; }
+  static double relative_window_length_tolerance() { return 1e-12 * precision(); }
 
   /// Two path lengths are ordered only if they differ by more than this
   /// fraction: every pruning needs a strict win, and a rounding-level win
   /// at a tie could discard a window whose replacement no window carries.
   /// Computed lengths are accurate to about 1e-15 relative.
-  static double relative_distance_tolerance() { return 1e-11; }
+  static double relative_distance_tolerance() { return 1e-11 * precision(); }
 
   /// A source or query location whose barycentric coordinate is below this
   /// is taken to lie on the opposite edge (or at a vertex, for two): a vertex
@@ -133,7 +138,8 @@ public:
   /// A vertex is a saddle, hence a pseudo-source, if its angle sum exceeds
   /// 2 pi by more than this (relative) amount.  Treating a saddle of excess
   /// eps as flat changes distances by O(eps^2); rounding puts the angle sum
-  /// of flat vertices within 1e-15 of 2 pi.
+  /// of flat vertices within 1e-15 of 2 pi.  The angle sum is computed in
+  /// `double` whatever `FT` is, so this tolerance does not scale.
   static double relative_saddle_angle_tolerance() { return 1e-10; }
 
   bool is_saddle_angle_sum(double angle_sum) const
@@ -142,6 +148,9 @@ public:
     return angle_sum > two_pi * (1 + relative_saddle_angle_tolerance());
   }
   /// @}
+
+private:
+  static double precision() { return Surface_mesh_vtp_geodesics_3::internal::relative_precision<FT>(); }
 };
 
 } // namespace CGAL

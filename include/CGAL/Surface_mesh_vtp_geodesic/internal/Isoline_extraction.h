@@ -17,6 +17,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
 
 #include <array>
@@ -62,7 +63,7 @@ public:
     m_points.assign(nl, std::vector<Point>());
     m_segments.assign(nl, std::vector<std::pair<Index, Index> >());
     m_edge_crossings.assign(nl, std::unordered_map<std::uint64_t, Index>());
-    m_edge_values.assign(m_mesh.origin.size() * (m_n - 1), std::numeric_limits<FT>::quiet_NaN());
+    m_edge_values.assign(m_mesh.origin.size() * (m_n - 1), quiet_nan<FT>());
 
     const int g = grid_size();
     std::vector<FT> value(g);

@@ -24,6 +24,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
@@ -48,7 +49,7 @@ struct Distance_witness
 {
   enum class Kind { none, window, corner, source };
   Kind kind = Kind::none;
-  FT value = std::numeric_limits<FT>::infinity();
+  FT value = internal::infinity<FT>();
   Index halfedge = null_index;   // window: the halfedge it entered through; corner: 3f+k, k the corner
   FT crossing = FT(0);           // window: where the path crosses that halfedge, from its origin
   Index source = null_index;     // the source the path comes from
@@ -87,13 +88,13 @@ public:
   const FT& exact_bound() const { return m_result.exact_bound; }
 
   // A finite distance within the bound of a bounded or targeted propagation.
-  bool is_exact(const FT& d) const { return d < std::numeric_limits<FT>::infinity() && d <= exact_bound(); }
+  bool is_exact(const FT& d) const { return d < internal::infinity<FT>() && d <= exact_bound(); }
 
   // The distance at b in f, or +infinity where it is not known to be exact.
   FT distance(Index f, Barycentric b) const
   {
     const FT d = best_at_point(f, b).value;
-    return is_exact(d) ? d : std::numeric_limits<FT>::infinity();
+    return is_exact(d) ? d : internal::infinity<FT>();
   }
 
   // The smallest term over the faces the point lies in: a point of a
@@ -181,7 +182,7 @@ public:
     // length is convex in c, the minimum is at one of these.
     const FT candidates[] = { r.b0, r.b1, (std::min)((std::max)(r.px, r.b0), r.b1),
                               (std::min)((std::max)(x, r.b0), r.b1) };
-    FT best = std::numeric_limits<FT>::infinity();
+    FT best = internal::infinity<FT>();
     for(const FT& k : candidates) {
       const FT d = via(r, k, x, y);
       if(d < best) { best = d; c = k; }

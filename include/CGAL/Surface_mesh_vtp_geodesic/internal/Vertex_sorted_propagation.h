@@ -23,6 +23,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
@@ -54,7 +55,7 @@ template <class FT>
 struct Propagation_request
 {
   std::vector<Point_source<FT> > sources;
-  FT maximum_distance = std::numeric_limits<FT>::infinity();
+  FT maximum_distance = internal::infinity<FT>();
   std::vector<Index> stop_vertices;   // stop once these are final; empty: run to the end
   bool record_windows = true;         // keep what surface queries need
 };
@@ -67,7 +68,7 @@ struct Propagation_result
 {
   std::vector<FT> distance;
   std::vector<Index> nearest_source;   // position in the request's sources
-  FT exact_bound = std::numeric_limits<FT>::infinity();
+  FT exact_bound = internal::infinity<FT>();
   Recorded_windows<FT> windows;        // empty unless requested
 };
 
@@ -94,7 +95,7 @@ public:
       m_margin(traits.path_length_comparison_object())
   {}
 
-  static FT infinity() { return std::numeric_limits<FT>::infinity(); }
+  static FT infinity() { return internal::infinity<FT>(); }
 
   // Rule 2 checks a new window against the last kept one (the paper) and
   // against this many before it.  Measured on bunny00.off: 0 gives 2.9M

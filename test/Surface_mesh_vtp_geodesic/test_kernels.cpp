@@ -1,0 +1,160 @@
+// The number types and traits models (the "kernel-exactness" axis of the
+// package): the filtered model, and floating-point FTs more precise than
+// double, long double and CGAL::Gmpfr, against the double models, SMSP and
+// analytic distances.
+
+#include "vtp_test_meshes.h"
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Gmpfr.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <random>
+
+namespace {
+
+using namespace vtp_test;
+
+// Distances from s with the traits of kernel K2, the points of m converted.
+template <class K2>
+std::vector<typename K2::FT> distances_with_kernel(const Mesh& m, vertex_descriptor s)
+{
+  const CGAL::Cartesian_converter<K, K2> convert;
+  auto points = boost::make_function_property_map<vertex_descriptor>([&](vertex_descriptor v) { return convert(m.point(v)); });
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<K2> Traits;
+  CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits, decltype(points)> g(m, points, Traits());
+  g.add_source(s);
+  g.propagate();
+  std::vector<typename K2::FT> d;
+  for(vertex_descriptor v : vertices(m)) d.push_back(g.distance(v));
+  return d;
+}
+
+template <class FT>
+std::vector<double> to_double(const std::vector<FT>& d)
+{
+  std::vector<double> r;
+  for(const FT& x : d) r.push_back(CGAL::to_double(x));
+  return r;
+}
+
+// Sets Gmpfr's default precision for one scope.
+struct Gmpfr_precision
+{
+  CGAL::Gmpfr::Precision_type old;
+  explicit Gmpfr_precision(CGAL::Gmpfr::Precision_type p) : old(CGAL::Gmpfr::set_default_precision(p)) {}
+  ~Gmpfr_precision() { CGAL::Gmpfr::set_default_precision(old); }
+};
+
+// The filtered model: interval comparisons, the safe branch where uncertain.
+// With its default error bound it prunes what the default margin prunes,
+// give or take the decisions near the margin; with a very wide one (the test
+// switch) it takes the safe branch on every near-tie: still exact, more windows.
+TEST(Filtered_traits, distances_are_exact_and_uncertain_decisions_prune_nothing)
+{
+  typedef CGAL::Surface_mesh_vtp_geodesic_filtered_traits<K> Filtered;
+  std::size_t filtered_windows = 0, safe_windows = 0, default_windows = 0, all_uncertain = 0, all_forced = 0;
+  for(const char* name : { "elephant.off", "geosphere.off", "mushroom.off", "degtri_sliding.off", "b9_mesh.off" }) {
+    std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
+    ASSERT_TRUE(m) << name;
+    const vertex_descriptor s = first_non_isolated_vertex(*m);
+    std::size_t uncertain = 0, forced = 0;
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, Filtered> filtered(*m, Filtered(&uncertain));
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, Filtered> safe(*m, Filtered(&forced, 1e-5));
+    CGAL::Surface_mesh_vtp_geodesic<Mesh> reference(*m);
+    for(auto* g : { &filtered, &safe }) { g->add_source(s); g->propagate(); }
+    reference.add_source(s);
+    reference.propagate();
+    const std::vector<double> exact = smsp_distances(*m, s);
+    std::vector<double> d, e;
+    for(vertex_descriptor v : vertices(*m)) { d.push_back(filtered.distance(v)); e.push_back(safe.distance(v)); }
+    const double tolerance = 1e-12 * bbox_diagonal(*m);
+    EXPECT_TRUE(distances_match(d, exact, tolerance)) << name;
+    EXPECT_TRUE(distances_match(e, exact, tolerance)) << name;
+    EXPECT_GE(forced, uncertain) << name;   // the tiny degtri_sliding has exact ties only
+    all_uncertain += uncertain;
+    all_forced += forced;
+    filtered_windows += filtered.statistics().windows_propagated;
+    safe_windows += safe.statistics().windows_propagated;
+    default_windows += reference.statistics().windows_propagated;
+  }
+  EXPECT_GT(all_forced, all_uncertain);
+  EXPECT_GT(safe_windows, filtered_windows);
+  // Certain wins are (almost) the default margin's wins.
+  EXPECT_NEAR(double(filtered_windows), double(default_windows), 0.01 * double(default_windows));
+}
+
+// long double and 256-bit Gmpfr run the same algorithm with tolerances
+// scaled to their precision: the double models' distances to 1e-12 relative
+// (the double result is accurate to about 1e-15), SMSP's likewise, and the
+// long double result closer to the Gmpfr one than the double result is.
+TEST(High_precision, agrees_with_the_double_models_and_smsp)
+{
+  const Gmpfr_precision precision(256);
+  for(const char* name : { "geosphere.off", "mushroom.off", "degtri_sliding.off", "elephant.off" }) {
+    std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
+    ASSERT_TRUE(m) << name;
+    const vertex_descriptor s = first_non_isolated_vertex(*m);
+    const std::vector<double> epick = distances_with_kernel<K>(*m, s);
+    const std::vector<double> cartesian = distances_with_kernel<CGAL::Simple_cartesian<double> >(*m, s);
+    const std::vector<double> extended = to_double(distances_with_kernel<CGAL::Simple_cartesian<long double> >(*m, s));
+    const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(*m, s));
+    double largest = 0;
+    for(double x : mpfr) if(std::isfinite(x)) largest = (std::max)(largest, x);
+    EXPECT_EQ(epick, cartesian) << name;   // one algorithm on the same doubles
+    EXPECT_TRUE(distances_match(epick, mpfr, 1e-12 * largest)) << name;
+    EXPECT_TRUE(distances_match(extended, mpfr, 1e-14 * largest)) << name;
+    EXPECT_TRUE(distances_match(mpfr, smsp_distances(*m, s), 1e-12 * largest)) << name;
+    double double_error = 0, extended_error = 0;
+    for(std::size_t i = 0; i < mpfr.size(); ++i)
+      if(std::isfinite(mpfr[i])) {
+        double_error = (std::max)(double_error, std::abs(epick[i] - mpfr[i]));
+        extended_error = (std::max)(extended_error, std::abs(extended[i] - mpfr[i]));
+      }
+    EXPECT_LE(extended_error, double_error) << name;
+  }
+}
+
+// On a flat convex mesh geodesics are straight: the distances are Euclidean,
+// which 256-bit arithmetic evaluates from the input doubles to 1e-70 or so.
+// Each model is accurate to its own precision.
+TEST(High_precision, flat_distances_are_euclidean_to_the_precision_of_the_number_type)
+{
+  const Gmpfr_precision precision(256);
+  typedef CGAL::Gmpfr NT;
+  std::mt19937 generator(3);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  const int n = 12;
+  Mesh m;
+  std::vector<vertex_descriptor> grid;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const bool border = i == 0 || j == 0 || i == n || j == n;
+      grid.push_back(m.add_vertex(K::Point_3((i + (border ? 0 : jitter(generator))) / n,
+                                             (j + (border ? 0 : jitter(generator))) / n, 0)));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const vertex_descriptor a = grid[j * (n + 1) + i], b = grid[j * (n + 1) + i + 1];
+      const vertex_descriptor c = grid[(j + 1) * (n + 1) + i + 1], d = grid[(j + 1) * (n + 1) + i];
+      m.add_face(a, b, c);
+      m.add_face(a, c, d);
+    }
+  const vertex_descriptor s = grid[(n / 2) * (n + 1) + n / 3];
+  const std::vector<NT> mpfr = distances_with_kernel<CGAL::Simple_cartesian<NT> >(m, s);
+  const std::vector<double> epick = distances_with_kernel<K>(m, s);
+  double mpfr_error = 0, double_error = 0;
+  for(vertex_descriptor v : vertices(m)) {
+    const NT dx = NT(m.point(v).x()) - NT(m.point(s).x()), dy = NT(m.point(v).y()) - NT(m.point(s).y());
+    const NT euclidean = CGAL::sqrt(dx * dx + dy * dy);
+    mpfr_error = (std::max)(mpfr_error, CGAL::to_double(CGAL::abs(mpfr[std::size_t(v)] - euclidean)));
+    double_error = (std::max)(double_error, CGAL::to_double(CGAL::abs(NT(epick[std::size_t(v)]) - euclidean)));
+  }
+  EXPECT_LT(mpfr_error, 1e-60);
+  EXPECT_LT(double_error, 1e-14);
+  EXPECT_GT(double_error, 0.);   // the double model does round
+}
+
+} // namespace
