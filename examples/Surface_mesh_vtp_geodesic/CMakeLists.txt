@@ -10,7 +10,7 @@ foreach(program vtp_geodesic_distances vtp_benchmark)
 endforeach()
 target_link_libraries(vtp_benchmark PRIVATE CGAL::Eigen3_support)
 
-foreach(example vtp_single_source vtp_surface_queries)
+foreach(example vtp_single_source vtp_surface_queries vtp_kernel_comparison)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Surface_mesh_vtp_geodesic)
   target_compile_definitions(${example} PRIVATE SMVG_DEFAULT_MESH="${SMVG_DEFAULT_MESH}")

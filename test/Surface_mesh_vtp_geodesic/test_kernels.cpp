@@ -86,13 +86,14 @@ TEST(Filtered_traits, distances_are_exact_and_uncertain_decisions_prune_nothing)
   EXPECT_NEAR(double(filtered_windows), double(default_windows), 0.01 * double(default_windows));
 }
 
-// long double and 256-bit Gmpfr run the same algorithm with tolerances
+// long double and 512-bit Gmpfr (a Gmpfr made from a double has 512 bits,
+// so less would not be used throughout) run the same algorithm with tolerances
 // scaled to their precision: the double models' distances to 1e-12 relative
 // (the double result is accurate to about 1e-15), SMSP's likewise, and the
 // long double result closer to the Gmpfr one than the double result is.
 TEST(High_precision, agrees_with_the_double_models_and_smsp)
 {
-  const Gmpfr_precision precision(256);
+  const Gmpfr_precision precision(512);
   for(const char* name : { "geosphere.off", "mushroom.off", "degtri_sliding.off", "elephant.off" }) {
     std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
     ASSERT_TRUE(m) << name;
@@ -118,11 +119,11 @@ TEST(High_precision, agrees_with_the_double_models_and_smsp)
 }
 
 // On a flat convex mesh geodesics are straight: the distances are Euclidean,
-// which 256-bit arithmetic evaluates from the input doubles to 1e-70 or so.
+// which 512-bit arithmetic evaluates from the input doubles to 1e-150 or so.
 // Each model is accurate to its own precision.
 TEST(High_precision, flat_distances_are_euclidean_to_the_precision_of_the_number_type)
 {
-  const Gmpfr_precision precision(256);
+  const Gmpfr_precision precision(512);
   typedef CGAL::Gmpfr NT;
   std::mt19937 generator(3);
   std::uniform_real_distribution<double> jitter(-0.3, 0.3);
@@ -152,7 +153,7 @@ TEST(High_precision, flat_distances_are_euclidean_to_the_precision_of_the_number
     mpfr_error = (std::max)(mpfr_error, CGAL::to_double(CGAL::abs(mpfr[std::size_t(v)] - euclidean)));
     double_error = (std::max)(double_error, CGAL::to_double(CGAL::abs(NT(epick[std::size_t(v)]) - euclidean)));
   }
-  EXPECT_LT(mpfr_error, 1e-60);
+  EXPECT_LT(mpfr_error, 1e-140);
   EXPECT_LT(double_error, 1e-14);
   EXPECT_GT(double_error, 0.);   // the double model does round
 }

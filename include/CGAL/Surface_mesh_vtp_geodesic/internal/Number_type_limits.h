@@ -36,7 +36,7 @@ FT quiet_nan()
 }
 
 // The machine epsilon of FT relative to double's: 1 for double, 2^-11 for
-// the x87 long double, 2^-203 for 256-bit Gmpfr.  The tolerances, set for
+// the x87 long double, 2^-459 for Gmpfr at 512 bits.  The tolerances, set for
 // double, scale with it, so that a more precise FT is also more accurate.
 template <class FT>
 double relative_precision()
