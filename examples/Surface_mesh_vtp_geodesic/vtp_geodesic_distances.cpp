@@ -29,13 +29,22 @@
 //                     no-rule-1, no-rules-2-3
 // --merge M           the secondary merger: order-free (default, VTP) or order-preserving (OPVTP)
 // --management W      the wavefront: vertex (default, VTP) or face (FTP)
+// --kernel N          the number type and traits: epick (default), simple-cartesian,
+//                     filtered (interval comparisons), long-double, mpfr (512-bit
+//                     CGAL::Gmpfr, slow: a reference for the others); all but epick
+//                     run the default rule set, merger and wavefront
 // --stats             one JSON object of counters on standard output
 // Bad input: a one-line message on standard error, a non-zero exit status,
 // and no output file.
 
 #include "read_triangle_mesh.h"
 
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Gmpfr.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
+
+#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +75,8 @@ const char* const usage =
   "usage: vtp_geodesic_distances [MESH] [--source V|f:F:b0,b1,b2|e:H:t]... [--max-distance D]\n"
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
   "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3]\n"
-  "         [--merge order-free|order-preserving] [--management vertex|face] [--stats]\n";
+  "         [--merge order-free|order-preserving] [--management vertex|face]\n"
+  "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--stats]\n";
 
 // A source as written on the command line, checked against the mesh later.
 struct Source_argument
@@ -92,6 +102,7 @@ struct Options
   std::string rules = "vtp";
   std::string merge = "order-free";
   std::string management = "vertex";
+  std::string kernel = "epick";
   bool stats = false;
 };
 
@@ -146,7 +157,8 @@ Options parse(int argc, char** argv)
     const std::string a = argv[i];
     const bool takes_value = a == "--source" || a == "--output" || a == "--max-distance" || a == "--target" ||
                              a == "--path-to" || a == "--path-output" || a == "--isolines" ||
-                             a == "--isolines-output" || a == "--output-ply" || a == "--rules" || a == "--merge" || a == "--management";
+                             a == "--isolines-output" || a == "--output-ply" || a == "--rules" || a == "--merge" || a == "--management" ||
+                             a == "--kernel";
     if(takes_value) {
       if(i + 1 >= argc) fail("option " + a + " needs a value");
       const std::string value = argv[++i];
@@ -165,6 +177,14 @@ Options parse(int argc, char** argv)
       } else if(a == "--management") {
         if(value != "vertex" && value != "face") fail("--management takes vertex or face, not '" + value + "'");
         o.management = value;
+      } else if(a == "--kernel") {
+        if(value == "exact")
+          fail("--kernel exact: exact number types cannot run this algorithm (it compares lengths that tie "
+               "exactly, which CORE cannot decide beyond a few faces); --kernel mpfr is a 512-bit reference");
+        if(value != "epick" && value != "simple-cartesian" && value != "filtered" && value != "long-double" &&
+           value != "mpfr")
+          fail("--kernel takes epick, simple-cartesian, filtered, long-double or mpfr, not '" + value + "'");
+        o.kernel = value;
       }
       else if(a == "--path-output") o.path_output = value;
       else if(a == "--isolines-output") o.isolines_output = value;
@@ -194,6 +214,8 @@ Options parse(int argc, char** argv)
   if(o.sources.empty()) o.sources.push_back(Source_argument());
   if((o.path_to >= 0) != !o.path_output.empty()) fail("--path-to and --path-output go together");
   if((o.isolines > 0) != !o.isolines_output.empty()) fail("--isolines and --isolines-output go together");
+  if(o.kernel != "epick" && (o.rules != "vtp" || o.merge != "order-free" || o.management != "vertex"))
+    fail("--kernel " + o.kernel + " runs the default rule set, merger and wavefront only");
   return o;
 }
 
@@ -310,7 +332,7 @@ void write_ply(std::FILE* out, const Mesh& mesh, const Geodesic& geodesic, doubl
                     "property double distance\nproperty int source\n", static_cast<std::size_t>(num_vertices(mesh)));
   std::fprintf(out, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n", static_cast<std::size_t>(num_faces(mesh)));
   for(vertex_descriptor v : vertices(mesh)) {
-    const double d = geodesic.distance(v);
+    const double d = CGAL::to_double(geodesic.distance(v));
     const std::size_t s = geodesic.nearest_source(v);
     int rgb[3];
     ramp(d, max_distance, rgb);
@@ -325,27 +347,49 @@ void write_ply(std::FILE* out, const Mesh& mesh, const Geodesic& geodesic, doubl
   }
 }
 
+// Points of another kernel, back in the mesh's kernel for output.
+template <class Point>
+std::vector<Point_3> to_mesh_kernel(const std::vector<Point>& points)
+{
+  const CGAL::Cartesian_converter<typename CGAL::Kernel_traits<Point>::Kernel, Smvg_example::Kernel> convert;
+  std::vector<Point_3> r;
+  for(const Point& p : points) r.push_back(convert(p));
+  return r;
+}
+
 template <class Geodesic>
 std::vector<Point_3> path_from(const Geodesic& geodesic, vertex_descriptor v)
 {
-  std::vector<Point_3> path;
+  std::vector<typename Geodesic::Point_3> path;
   geodesic.shortest_path_points_to_source_points(v, std::back_inserter(path));
-  return path;
+  return to_mesh_kernel(path);
 }
 
-// Everything but reading the mesh, for one rule set and merger.
-template <class PruningRules, class SecondaryMerge, class Management>
-int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+// Everything but reading the mesh, for one traits class; its kernel sees the
+// mesh's points through a conversion.
+template <class Traits>
+int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices, const Traits& traits = Traits())
 {
-  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules, SecondaryMerge, Management> Traits;
-  typedef CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> Geodesic;
+  typedef typename Traits::Kernel Model_kernel;
+  typedef typename Traits::FT FT;
+  const CGAL::Cartesian_converter<Smvg_example::Kernel, Model_kernel> convert;
+  const auto points = boost::make_function_property_map<vertex_descriptor>(
+    [&](vertex_descriptor v) { return convert(mesh.point(v)); });
+  typedef CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits, std::decay_t<decltype(points)> > Geodesic;
+  typedef typename Traits::Pruning_rules PruningRules;
+  typedef typename Traits::Secondary_merge SecondaryMerge;
+  typedef typename Traits::Wavefront_management Management;
+  auto distance = [&](const Geodesic& g, vertex_descriptor v) { return CGAL::to_double(g.distance(v)); };
 
   // Everything is checked before any work or output.
-  Geodesic geodesic(mesh);
+  Geodesic geodesic(mesh, points, traits);
   for(const Source_argument& s : options.sources) {
     try {
       if(s.kind == 'v') geodesic.add_source(indices.vertex(s.index, "source"));
-      else geodesic.add_source(indices.location(s));
+      else {
+        const Face_location l = indices.location(s);
+        geodesic.add_source(l.first, {{FT(l.second[0]), FT(l.second[1]), FT(l.second[2])}});
+      }
     } catch(const std::invalid_argument& e) {
       fail("--source " + s.text + ": " + e.what());
     }
@@ -361,7 +405,7 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
   const bool need_windows = !targets.empty() || path_to != Mesh::null_vertex() || options.isolines > 0;
   const std::vector<vertex_descriptor> no_targets;
-  geodesic.propagate(vtp::maximum_distance(options.max_distance)
+  geodesic.propagate(vtp::maximum_distance(FT(options.max_distance))
                        .stop_vertices(full_field ? no_targets : targets)
                        .record_windows(need_windows));
   const CGAL::Surface_mesh_vtp_geodesics_3::Statistics& s = geodesic.statistics();
@@ -369,7 +413,7 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   double max_distance = 0;
   std::size_t unreachable = 0;
   for(vertex_descriptor v : vertices(mesh)) {
-    const double d = geodesic.distance(v);
+    const double d = distance(geodesic, v);
     if(std::isinf(d)) ++unreachable; else max_distance = (std::max)(max_distance, d);
   }
 
@@ -380,18 +424,18 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
     for(vertex_descriptor t : targets) target_paths.push_back(path_from(geodesic, t));
     if(path_to != Mesh::null_vertex()) path = path_from(geodesic, path_to);
     if(options.isolines > 0) {
-      std::vector<double> levels;
-      for(long long i = 1; i <= options.isolines; ++i) levels.push_back(max_distance * double(i) / double(options.isolines + 1));
-      std::vector<std::pair<double, std::vector<Point_3> > > lines;
+      std::vector<FT> levels;
+      for(long long i = 1; i <= options.isolines; ++i) levels.push_back(FT(max_distance * double(i) / double(options.isolines + 1)));
+      std::vector<std::pair<FT, std::vector<typename Geodesic::Point_3> > > lines;
       geodesic.isolines(levels, std::back_inserter(lines));
-      for(auto& l : lines) isolines.push_back(std::move(l.second));
+      for(auto& l : lines) isolines.push_back(to_mesh_kernel(l.second));
     }
   } catch(const std::exception& e) {
     fail(e.what());
   }
 
   if(!options.output.empty()) write_file(options.output, [&](std::FILE* out) {
-    for(vertex_descriptor v : vertices(mesh)) write_distance(out, geodesic.distance(v));
+    for(vertex_descriptor v : vertices(mesh)) write_distance(out, distance(geodesic, v));
   });
   if(!options.output_ply.empty()) write_file(options.output_ply, [&](std::FILE* out) { write_ply(out, mesh, geodesic, max_distance); });
   if(path_to != Mesh::null_vertex()) write_file(options.path_output, [&](std::FILE* out) { if(!path.empty()) write_polyline(out, path); });
@@ -402,10 +446,10 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   const bool anything_else = options.stats || !targets.empty() || !options.output_ply.empty() ||
                              path_to != Mesh::null_vertex() || options.isolines > 0;
   if(options.output.empty() && !anything_else)
-    for(vertex_descriptor v : vertices(mesh)) write_distance(stdout, geodesic.distance(v));
+    for(vertex_descriptor v : vertices(mesh)) write_distance(stdout, distance(geodesic, v));
 
   for(std::size_t i = 0; i < targets.size(); ++i) {
-    const double d = geodesic.distance(targets[i]);
+    const double d = distance(geodesic, targets[i]);
     const std::size_t src = geodesic.nearest_source(targets[i]);
     std::printf("target %lld distance %.17g source %lld path ", options.targets[i], d,
                 src == std::size_t(-1) ? -1LL : static_cast<long long>(src));
@@ -413,7 +457,7 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   }
 
   if(options.stats) {
-    std::printf("{\"mesh\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"management\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
+    std::printf("{\"mesh\": \"%s\", \"kernel\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"management\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
                 "\"stopped_at_targets\": %s, "
                 "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"propagation_s\": %.6f, "
                 "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
@@ -421,7 +465,7 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
                 "\"pruned_one_angle_one_split\": %zu, \"pruned_edge_trimming\": %zu, "
                 "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
                 "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
-                options.mesh.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(), static_cast<std::size_t>(num_vertices(mesh)),
+                options.mesh.c_str(), options.kernel.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(), static_cast<std::size_t>(num_vertices(mesh)),
                 static_cast<std::size_t>(num_faces(mesh)), geodesic.sources().size(), targets.size(),
                 full_field || targets.empty() ? "false" : "true",
                 s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
@@ -435,11 +479,18 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 
 namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
 
+template <class PruningRules, class SecondaryMerge, class Management>
+int run_epick(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+{
+  return run<CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules, SecondaryMerge, Management> >(
+    options, mesh, indices);
+}
+
 template <class PruningRules, class SecondaryMerge>
 int run_with_management(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 {
-  if(options.management == "face") return run<PruningRules, SecondaryMerge, vtp::Face_sorted_management>(options, mesh, indices);
-  return run<PruningRules, SecondaryMerge, vtp::Vertex_sorted_management>(options, mesh, indices);
+  if(options.management == "face") return run_epick<PruningRules, SecondaryMerge, vtp::Face_sorted_management>(options, mesh, indices);
+  return run_epick<PruningRules, SecondaryMerge, vtp::Vertex_sorted_management>(options, mesh, indices);
 }
 
 template <class PruningRules>
@@ -460,6 +511,21 @@ int run_with_rules(const Options& options, const Mesh& mesh, const Mesh_indices&
   return run_with_merge<vtp::Vtp_pruning>(options, mesh, indices);
 }
 
+int run_with_kernel(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+{
+  if(options.kernel == "simple-cartesian")
+    return run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<double> > >(options, mesh, indices);
+  if(options.kernel == "filtered")
+    return run<CGAL::Surface_mesh_vtp_geodesic_filtered_traits<Smvg_example::Kernel> >(options, mesh, indices);
+  if(options.kernel == "long-double")
+    return run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<long double> > >(options, mesh, indices);
+  if(options.kernel == "mpfr") {
+    CGAL::Gmpfr::set_default_precision(512);   // what a Gmpfr made from a double holds anyway
+    return run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<CGAL::Gmpfr> > >(options, mesh, indices);
+  }
+  return run_with_rules(options, mesh, indices);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -472,5 +538,5 @@ int main(int argc, char** argv)
   if(!Smvg_example::read_triangle_mesh(options.mesh, mesh, error, &file_faces)) fail(error);
   const Mesh_indices indices(mesh, file_faces);
 
-  return run_with_rules(options, mesh, indices);
+  return run_with_kernel(options, mesh, indices);
 }

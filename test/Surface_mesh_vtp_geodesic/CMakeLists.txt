@@ -43,7 +43,7 @@ if(TARGET vtp_geodesic_distances)
                  face_out_of_range barycentric_negative barycentric_sum edge_out_of_range
                  edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output
                  good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets
-                 rules_unknown good_run_rule_sets)
+                 rules_unknown good_run_rule_sets kernel_unknown good_run_kernels)
     add_test(NAME cli_${case}
       COMMAND ${CMAKE_COMMAND}
         -DTOOL=$<TARGET_FILE:vtp_geodesic_distances>

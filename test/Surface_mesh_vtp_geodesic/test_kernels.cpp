@@ -158,4 +158,45 @@ TEST(High_precision, flat_distances_are_euclidean_to_the_precision_of_the_number
   EXPECT_GT(double_error, 0.);   // the double model does round
 }
 
+// The queries run in the number type too: from a point source, the lengths
+// of the paths to vertices are their distances to the 512-bit precision, and
+// the distances at surface points are the double model's to rounding.
+TEST(High_precision, paths_and_point_queries_work_in_the_number_type)
+{
+  const Gmpfr_precision precision(512);
+  typedef CGAL::Gmpfr NT;
+  typedef CGAL::Simple_cartesian<NT> Mpfr_kernel;
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh("mushroom.off");
+  ASSERT_TRUE(m);
+  const CGAL::Cartesian_converter<K, Mpfr_kernel> convert;
+  auto points = boost::make_function_property_map<vertex_descriptor>([&](vertex_descriptor v) { return convert(m->point(v)); });
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<Mpfr_kernel> Traits;
+  CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits, decltype(points)> g(*m, points, Traits());
+  CGAL::Surface_mesh_vtp_geodesic<Mesh> reference(*m);
+  const Mesh::Face_index f(100);
+  g.add_source(CGAL::Polygon_mesh_processing::Face_location<Mesh, NT>(f, {{NT(0.2), NT(0.3), NT(0.5)}}));
+  reference.add_source(Location(f, {{0.2, 0.3, 0.5}}));
+  g.propagate();
+  reference.propagate();
+  double largest = 0;
+  for(vertex_descriptor v : vertices(*m)) largest = (std::max)(largest, CGAL::to_double(g.distance(v)));
+  int checked = 0;
+  for(vertex_descriptor v : vertices(*m)) {
+    if(std::size_t(v) % 97) continue;
+    std::vector<Mpfr_kernel::Point_3> path;
+    g.shortest_path_points_to_source_points(v, std::back_inserter(path));
+    ASSERT_GE(path.size(), 2u);
+    NT length(0);
+    for(std::size_t i = 0; i + 1 < path.size(); ++i) length += CGAL::sqrt(CGAL::squared_distance(path[i], path[i + 1]));
+    EXPECT_LT(CGAL::to_double(CGAL::abs(length - g.distance(v))), 1e-140) << "vertex " << std::size_t(v);
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+  for(Mesh::Face_index q : faces(*m)) {
+    if(std::size_t(q) % 53) continue;
+    const double x = CGAL::to_double(g.distance(CGAL::Polygon_mesh_processing::Face_location<Mesh, NT>(q, {{NT(0.3), NT(0.3), NT(0.4)}})));
+    EXPECT_NEAR(x, reference.distance(Location(q, {{0.3, 0.3, 0.4}})), 1e-12 * largest) << "face " << std::size_t(q);
+  }
+}
+
 } // namespace

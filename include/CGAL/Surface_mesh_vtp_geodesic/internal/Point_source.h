@@ -87,7 +87,7 @@ Point_source<FT> make_point_source(const Compact_triangle_mesh<FT>& mesh, Index 
 template <class FT>
 std::array<FT, 3> corner_barycentric(Index h)
 {
-  std::array<FT, 3> b{};
+  std::array<FT, 3> b{{FT(0), FT(0), FT(0)}};   // FT() is NaN for Gmpfr
   b[h % 3] = FT(1);
   return b;
 }

@@ -33,7 +33,7 @@ struct Path_event
   FT t = FT(0);                  //   which belongs to the face the path leaves
   Index vertex = null_index;     // vertex
   Index face = null_index;       // source_in_face: the source at these
-  std::array<FT, 3> barycentric{};   //   barycentric coordinates of the face
+  std::array<FT, 3> barycentric{{FT(0), FT(0), FT(0)}};   //   barycentric coordinates of the face
 };
 
 // A crossing this close to an end of the edge passes through the vertex.
