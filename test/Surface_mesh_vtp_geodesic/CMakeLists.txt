@@ -36,6 +36,14 @@ if(TARGET vtp_geodesic_distances)
 endif()
 smvg_add_gtest(test_extended_sweep extended)
 
+# An exact kernel is refused at compile time, with the reason.
+add_executable(exact_kernel_refused EXCLUDE_FROM_ALL exact_kernel_refused.cpp)
+target_link_libraries(exact_kernel_refused PRIVATE CGAL::Surface_mesh_vtp_geodesic)
+add_test(NAME exact_kernel_is_refused
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target exact_kernel_refused)
+set_tests_properties(exact_kernel_is_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "the traits' FT must be a floating-point type with a square root")
+
 # The command-line tool: bad input must give one line on stderr, a non-zero
 # exit and no output file; a good run one distance per vertex.
 if(TARGET vtp_geodesic_distances)

@@ -4,6 +4,7 @@
 // configuration where it must prune and one where it must not.
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_one_split.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_window_trimming.h>
@@ -121,6 +122,34 @@ TEST(Rule_1, apex_visibility_is_straight_inside_the_interval_and_bent_outside)
   EXPECT_DOUBLE_EQ(bent.t, 1.75);
   EXPECT_DOUBLE_EQ(bent.sp, 1.);
   EXPECT_DOUBLE_EQ(bent.distance, 0.25 + std::sqrt(1.25) + std::sqrt(5.));
+}
+
+// One angle one split: the first window to reach C = (0.5, 1) through the
+// edge occupies the angle; a later, longer one is cut at the occupant's S
+// (its rays crossing [S, C] removed), a tied one is not, a shorter one
+// takes the angle over.
+TEST(One_angle_one_split, later_longer_windows_are_cut_at_the_occupants_path)
+{
+  Apex_occupant<double> occupant;
+  const W first = window(0, 1, 0.4, -1, 0, 0, 1);
+  const std::pair<bool, double> a = occupant.admit(apex_visibility(first, 0.5, 1.), margin);
+  EXPECT_FALSE(a.first);
+  EXPECT_DOUBLE_EQ(occupant.point, 0.45);   // where the line from (0.4, -1) to C crosses the edge
+  EXPECT_DOUBLE_EQ(occupant.distance, std::sqrt(0.01 + 4));
+
+  const W longer = window(0.2, 0.9, 0.8, -1, 0.1, 0, 1);
+  const std::pair<bool, double> b = occupant.admit(apex_visibility(longer, 0.5, 1.), margin);
+  EXPECT_TRUE(b.first);
+  EXPECT_DOUBLE_EQ(b.second, 0.45);
+  EXPECT_DOUBLE_EQ(occupant.point, 0.45);   // still the first one's
+
+  const W tied = window(0, 1, 0.6, -1, 0, 0, 1);   // mirror image: the same distance to C
+  EXPECT_FALSE(occupant.admit(apex_visibility(tied, 0.5, 1.), margin).first);
+
+  const W shorter = window(0, 1, 0.5, -0.5, 0, 0, 1);
+  EXPECT_FALSE(occupant.admit(apex_visibility(shorter, 0.5, 1.), margin).first);
+  EXPECT_DOUBLE_EQ(occupant.distance, 1.5);
+  EXPECT_DOUBLE_EQ(occupant.point, 0.5);
 }
 
 // MMP's window trimming: two windows crossing once split the overlap at their tie.

@@ -30,6 +30,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_one_split.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_window_trimming.h>
@@ -132,10 +133,7 @@ public:
     m_face_queue = Vertex_queue();
     m_geodesic_update.clear();
     m_emissions.clear();
-    if(Rules::one_angle_one_split) {
-      m_occupant_distance.assign(nh, infinity());
-      m_occupant_point.assign(nh, FT(0));
-    }
+    if(Rules::one_angle_one_split) m_occupants.assign(nh, Apex_occupant<FT>());
     if(Rules::edge_trimming) {
       m_edge_windows.resize(nh);
       for(std::vector<Window>& e : m_edge_windows) e.clear();
@@ -206,7 +204,7 @@ public:
     const std::size_t per_face = m_visited.capacity() + m_visit_epoch.capacity() * sizeof(std::size_t);
     const std::size_t per_halfedge = m_pending.capacity() * sizeof(Window_list) + m_is_listed_pending.capacity() +
                                      m_pending_halfedges.capacity() * sizeof(Index);
-    std::size_t per_edge = (m_occupant_distance.capacity() + m_occupant_point.capacity()) * sizeof(FT) +
+    std::size_t per_edge = m_occupants.capacity() * sizeof(Apex_occupant<FT>) +
                            m_edge_windows.capacity() * sizeof(std::vector<Window>);
     for(const std::vector<Window>& e : m_edge_windows) per_edge += e.capacity() * sizeof(Window);
     return per_vertex + per_face + per_halfedge + per_edge + m_arena.memory_bytes() +
@@ -460,7 +458,7 @@ private:
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
       if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; }
-      if(Rules::one_angle_one_split) m_barrier.push_back(occupy_apex(h, a));
+      if(Rules::one_angle_one_split) m_barrier.push_back(m_occupants[h].admit(a, m_margin));
     }
     update_distance(vc, best, best_source);
 
@@ -510,23 +508,6 @@ private:
     m_apex.clear();
     m_barrier.clear();
     m_arena.release_list(list);
-  }
-
-  // One angle one split (Chen and Han 1990): the shortest path to the apex C
-  // through the halfedge h seen so far occupies the angle at C; the rays of
-  // a later window that reaches C no shorter may not cross that path.  Its
-  // segment from S to C is a real path, shorter at every point than such a
-  // ray, so this is Rule 1's argument with the occupant for w_s.  Returns
-  // whether to cut w, and where its rays must not cross.
-  std::pair<bool, FT> occupy_apex(Index h, const Apex_visibility<FT>& a)
-  {
-    FT& occupant = m_occupant_distance[h];
-    if(a.distance < occupant) {
-      occupant = a.distance;
-      m_occupant_point[h] = a.sp;
-      return std::make_pair(false, a.sp);
-    }
-    return std::make_pair(m_margin.shorter(occupant, a.distance), m_occupant_point[h]);
   }
 
   // The output frame of the left (AC, origin A) or right (CB, origin C) edge
@@ -832,7 +813,7 @@ private:
   Vertex_queue m_face_queue;   // FTP: faces keyed by the distance to their apex
   std::deque<std::pair<Index, Window_list> > m_geodesic_update;
   std::vector<Index> m_emissions;
-  std::vector<FT> m_occupant_distance, m_occupant_point;   // one angle one split, per halfedge
+  std::vector<Apex_occupant<FT> > m_occupants;             // one angle one split, per halfedge
   std::vector<std::vector<Window> > m_edge_windows;        // window trimming, per edge (lower halfedge)
 
   // Scratch buffers, kept to avoid allocations in the hot loop.
