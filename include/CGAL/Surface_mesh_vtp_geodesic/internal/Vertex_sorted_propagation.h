@@ -23,10 +23,10 @@
 
 #include <CGAL/disable_warnings.h>
 
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
@@ -467,8 +467,7 @@ private:
       const bool left = side == 0;
       const Index target = left ? left_target : right_target;
       if(target == null_index) continue;
-      begin_output(h, left);
-      m_frame.target = target;
+      begin_output(h, left, target);
       std::size_t k = 0;
       for(const std::pair<Index, Pencil>& e : m_visibility) {
         if(e.second == Pencil::none) continue;
@@ -511,8 +510,9 @@ private:
   }
 
   // The output frame of the left (AC, origin A) or right (CB, origin C) edge
-  // of the face of h, expressed as a rigid motion of the frame of h.
-  void begin_output(Index h, bool left)
+  // of the face of h, expressed as a rigid motion of the frame of h; the
+  // output goes on to `target`, the halfedge opposite to that edge.
+  void begin_output(Index h, bool left, Index target)
   {
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
@@ -520,6 +520,7 @@ private:
     const std::vector<FT>& D = *m_distance;
     Output_frame& o = m_frame;
     o.left = left;
+    o.target = target;
     if(left) {
       o.length = m_mesh.length[hp];
       o.ox = FT(0); o.oy = FT(0);
@@ -613,6 +614,7 @@ private:
     std::vector<Window>& kept = m_edge_windows[lower ? target : opposite];
     Window c = n;
     if(!lower) mirror(c, L);
+    const FT c0 = c.b0, c1 = c.b1;
     for(std::size_t i = 0; i < kept.size();) {
       const Pair_outcome o = trim_window_pair(kept[i], c, m_margin);
       if(o == Pair_outcome::second_removed) { ++m_stats->pruned_edge_trimming; return false; }
@@ -620,10 +622,12 @@ private:
       ++i;
     }
     kept.push_back(c);
-    if(!lower) mirror(c, L);
-    if(c.b0 != n.b0 || c.b1 != n.b1) ++m_stats->pruned_edge_trimming;
-    if(c.b0 != n.b0) { n.b0 = c.b0; n.d0 = distance_to_source(n, n.b0); n.exact0 = false; }
-    if(c.b1 != n.b1) { n.b1 = c.b1; n.d1 = distance_to_source(n, n.b1); n.exact1 = false; }
+    if(c.b0 == c0 && c.b1 == c1) return true;
+    ++m_stats->pruned_edge_trimming;
+    // Move the ends that were cut, and only those, back into the frame of target.
+    const bool cut_start = lower ? c.b0 != c0 : c.b1 != c1, cut_end = lower ? c.b1 != c1 : c.b0 != c0;
+    if(cut_start) { n.b0 = lower ? c.b0 : L - c.b1; n.d0 = distance_to_source(n, n.b0); n.exact0 = false; }
+    if(cut_end) { n.b1 = lower ? c.b1 : L - c.b0; n.d1 = distance_to_source(n, n.b1); n.exact1 = false; }
     return true;
   }
 
