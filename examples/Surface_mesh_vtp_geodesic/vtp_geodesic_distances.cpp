@@ -368,7 +368,7 @@ std::vector<Point_3> path_from(const Geodesic& geodesic, vertex_descriptor v)
 // Everything but reading the mesh, for one traits class; its kernel sees the
 // mesh's points through a conversion.
 template <class Traits>
-int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices, const Traits& traits = Traits())
+int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
 {
   typedef typename Traits::Kernel Model_kernel;
   typedef typename Traits::FT FT;
@@ -382,7 +382,7 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices, c
   auto distance = [&](const Geodesic& g, vertex_descriptor v) { return CGAL::to_double(g.distance(v)); };
 
   // Everything is checked before any work or output.
-  Geodesic geodesic(mesh, points, traits);
+  Geodesic geodesic(mesh, points, Traits());
   for(const Source_argument& s : options.sources) {
     try {
       if(s.kind == 'v') geodesic.add_source(indices.vertex(s.index, "source"));

@@ -7,13 +7,13 @@
 
 #include <CGAL/disable_warnings.h>
 
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic_traits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/parameters.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/pruning_rules.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Isoline_extraction.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Shortest_path_backtracing.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>

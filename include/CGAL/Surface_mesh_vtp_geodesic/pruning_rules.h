@@ -32,8 +32,8 @@ struct Vtp_pruning
   static constexpr bool exhaustive = false;
   /// checking with vertices (Case 12, the ICH filter)
   static constexpr bool checking_with_vertices = true;
-  /// Chen-Han's one angle one split: the window that reached the apex of a
-  /// face first through an edge bars the rays of later ones from crossing its path
+  /// Chen-Han's one angle one split: the shortest path to the apex of a face
+  /// through an edge seen so far bars longer windows' rays from crossing it
   static constexpr bool one_angle_one_split = false;
   /// MMP's window trimming: every edge keeps the windows that reached it, and
   /// overlapping windows are cut where their distances tie

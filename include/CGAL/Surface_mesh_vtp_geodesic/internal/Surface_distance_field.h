@@ -24,8 +24,8 @@
 
 #include <CGAL/disable_warnings.h>
 
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Vertex_sorted_propagation.h>
