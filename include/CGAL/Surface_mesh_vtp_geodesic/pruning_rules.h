@@ -4,9 +4,10 @@
 //
 // Rule set tags: the second template parameter of
 // Surface_mesh_vtp_geodesic_traits selects, at compile time, which pruning
-// rules of Qin et al. 2016 the propagation applies.  Every rule is sound on
-// its own, so every rule set gives the same distances; they differ in how
-// many windows they propagate and in time (Table 3 and Fig. 12 of the paper).
+// rules of Qin et al. 2016 the propagation applies.  Every tag derives from
+// Vtp_pruning and changes the switches it names.  Every rule is sound on its
+// own, so every rule set gives the same distances; they differ in how many
+// windows they propagate and in time (Table 3 and Fig. 12 of the paper).
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
@@ -48,14 +49,9 @@ struct Vtp_pruning
   every pair of an incoming and a waiting list where they merge.  Fewer windows,
   more time.
 */
-struct Exhaustive_pruning
+struct Exhaustive_pruning : Vtp_pruning
 {
-  static constexpr bool rule_1 = true;
-  static constexpr bool rules_2_3 = true;
   static constexpr bool exhaustive = true;
-  static constexpr bool checking_with_vertices = true;
-  static constexpr bool one_angle_one_split = false;
-  static constexpr bool edge_trimming = false;
   static const char* name() { return "exhaustive"; }
 };
 
@@ -64,14 +60,9 @@ struct Exhaustive_pruning
   Ablation of Fig. 12 (Qin et al. 2016): `Vtp_pruning` without Rule 1.  Windows
   are still split at the apex, each at its own visibility point.
 */
-struct Without_rule_1_pruning
+struct Without_rule_1_pruning : Vtp_pruning
 {
   static constexpr bool rule_1 = false;
-  static constexpr bool rules_2_3 = true;
-  static constexpr bool exhaustive = false;
-  static constexpr bool checking_with_vertices = true;
-  static constexpr bool one_angle_one_split = false;
-  static constexpr bool edge_trimming = false;
   static const char* name() { return "no-rule-1"; }
 };
 
@@ -80,14 +71,9 @@ struct Without_rule_1_pruning
   Ablation of Fig. 12 (Qin et al. 2016): `Vtp_pruning` without Rules 2 and 3.
   Rule 1 and checking with vertices remain.
 */
-struct Without_rules_2_3_pruning
+struct Without_rules_2_3_pruning : Vtp_pruning
 {
-  static constexpr bool rule_1 = true;
   static constexpr bool rules_2_3 = false;
-  static constexpr bool exhaustive = false;
-  static constexpr bool checking_with_vertices = true;
-  static constexpr bool one_angle_one_split = false;
-  static constexpr bool edge_trimming = false;
   static const char* name() { return "no-rules-2-3"; }
 };
 
@@ -101,14 +87,11 @@ struct Without_rules_2_3_pruning
   reaches C no shorter is cut where its rays would cross the occupant's path
   to C, which leaves it one child unless it straddles that path.
 */
-struct Chen_han_pruning
+struct Chen_han_pruning : Vtp_pruning
 {
   static constexpr bool rule_1 = false;
   static constexpr bool rules_2_3 = false;
-  static constexpr bool exhaustive = false;
-  static constexpr bool checking_with_vertices = true;
   static constexpr bool one_angle_one_split = true;
-  static constexpr bool edge_trimming = false;
   static const char* name() { return "chen-han"; }
 };
 
@@ -120,13 +103,11 @@ struct Chen_han_pruning
   reached it, and a new window and an overlapping one are trimmed where their
   distances tie, a root of MMP's quadratic.  More memory, as in MMP.
 */
-struct Mmp_trimming
+struct Mmp_trimming : Vtp_pruning
 {
   static constexpr bool rule_1 = false;
   static constexpr bool rules_2_3 = false;
-  static constexpr bool exhaustive = false;
   static constexpr bool checking_with_vertices = false;
-  static constexpr bool one_angle_one_split = false;
   static constexpr bool edge_trimming = true;
   static const char* name() { return "mmp"; }
 };
@@ -136,13 +117,9 @@ struct Mmp_trimming
   VTP-Trimming (Qin et al. 2016, Section 6.2): `Vtp_pruning` with MMP's
   window trimming (see `Mmp_trimming`) in place of Rules 2 and 3.
 */
-struct Vtp_trimming
+struct Vtp_trimming : Vtp_pruning
 {
-  static constexpr bool rule_1 = true;
   static constexpr bool rules_2_3 = false;
-  static constexpr bool exhaustive = false;
-  static constexpr bool checking_with_vertices = true;
-  static constexpr bool one_angle_one_split = false;
   static constexpr bool edge_trimming = true;
   static const char* name() { return "trimming"; }
 };
