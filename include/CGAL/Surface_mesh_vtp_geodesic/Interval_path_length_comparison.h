@@ -86,7 +86,7 @@ public:
   FT tie_width(const FT& b) const { return b * 2 * (m_widening.sup() - 1) * (1 + 1e-15); }
 
 private:
-  Interval widened(const Interval& x) const { return x * Interval(m_widening.inf(), m_widening.sup()); }
+  Interval widened(const Interval& x) const { return x * m_widening; }
 
   bool certainly_less(const Interval& x, const Interval& y) const
   {
@@ -100,7 +100,7 @@ private:
   // sum and a product: a few units of 2^-53), generously bounded.
   static constexpr double static_filter_error = 1e-15;
 
-  Interval_nt<true> m_widening;
+  Interval m_widening;   // [1 - construction_error, 1 + construction_error]
   double m_static_low, m_static_high;
   std::size_t* m_uncertain;
 };
