@@ -66,37 +66,44 @@ TEST_P(Sweep, from_first_vertex_against_smsp)
 // The paper's other rule sets and the filtered model agree with VTP (itself
 // checked against SMSP above) on every mesh, from a vertex and from a point
 // of a face.  (The sweep that found the trimming's discriminant bug.)
-template <class Traits>
-std::vector<double> distances_with(const Mesh& m, const Location& source)
+template <class Traits, class Source>
+std::vector<double> distances_with(const Mesh& m, const Source& source)
 {
   CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> g(m);
-  if(source.first == Mesh::null_face()) g.add_source(first_non_isolated_vertex(m));
-  else g.add_source(source);
+  g.add_source(source);
   g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
   std::vector<double> d;
   for(vertex_descriptor v : vertices(m)) d.push_back(g.distance(v));
   return d;
 }
 
-TEST_P(Sweep, rule_sets_and_the_filtered_model_agree_with_vtp)
+template <class Source>
+void expect_rule_sets_agree_with_vtp(const Mesh& m, const Source& source, double tol)
 {
   namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
+  const std::vector<double> reference = distances_with<CGAL::Surface_mesh_vtp_geodesic_traits<K> >(m, source);
+  EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_traits<K, vtp::Chen_han_pruning> >(m, source), reference, tol, "VTP"));
+  EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_traits<K, vtp::Mmp_trimming> >(m, source), reference, tol, "VTP"));
+  EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_traits<K, vtp::Vtp_trimming> >(m, source), reference, tol, "VTP"));
+  EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_filtered_traits<K> >(m, source), reference, tol, "VTP"));
+}
+
+TEST_P(Sweep, rule_sets_and_the_filtered_model_agree_with_vtp)
+{
   const std::string name = GetParam();
   Load_status status;
   std::shared_ptr<const Mesh> m = cached_cgal_mesh(name, &status);
   if(status != Load_status::ok) GTEST_SKIP() << name << ": " << to_string(status);
   if(num_vertices(*m) > variants_max_vertices) GTEST_SKIP() << name << " has more than " << variants_max_vertices << " vertices";
   const double tol = 1e-12 * bbox_diagonal(*m);
-  const Location sources[] = { Location(Mesh::null_face(), {{1, 0, 0}}),
-                               Location(Mesh::Face_index(static_cast<Mesh::size_type>(num_faces(*m) / 2)), {{0.2, 0.5, 0.3}}) };
-  for(const Location& source : sources) {
-    SCOPED_TRACE(name + (source.first == Mesh::null_face() ? ", from the first vertex" : ", from a face point"));
-    typedef CGAL::Surface_mesh_vtp_geodesic_traits<K> Vtp;
-    const std::vector<double> reference = distances_with<Vtp>(*m, source);
-    EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_traits<K, vtp::Chen_han_pruning> >(*m, source), reference, tol, "VTP"));
-    EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_traits<K, vtp::Mmp_trimming> >(*m, source), reference, tol, "VTP"));
-    EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_traits<K, vtp::Vtp_trimming> >(*m, source), reference, tol, "VTP"));
-    EXPECT_TRUE(distances_match(distances_with<CGAL::Surface_mesh_vtp_geodesic_filtered_traits<K> >(*m, source), reference, tol, "VTP"));
+  {
+    SCOPED_TRACE(name + ", from the first vertex");
+    expect_rule_sets_agree_with_vtp(*m, first_non_isolated_vertex(*m), tol);
+  }
+  {
+    SCOPED_TRACE(name + ", from a face point");
+    const Location point(Mesh::Face_index(static_cast<Mesh::size_type>(num_faces(*m) / 2)), {{0.2, 0.5, 0.3}});
+    expect_rule_sets_agree_with_vtp(*m, point, tol);
   }
 }
 
