@@ -118,6 +118,22 @@ TEST(High_precision, agrees_with_the_double_models_and_smsp)
   }
 }
 
+// The tolerances are set for double and scale with the precision of FT (the
+// flat test below does not depend on them: no pruning near-tie there).
+TEST(High_precision, tolerances_scale_with_the_precision)
+{
+  const Gmpfr_precision precision(512);
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<K> Double_traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<long double> > Extended_traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<CGAL::Gmpfr> > Mpfr_traits;
+  EXPECT_EQ(Double_traits::relative_distance_tolerance(), 1e-11);
+  EXPECT_EQ(Double_traits::relative_window_length_tolerance(), 1e-12);
+  EXPECT_DOUBLE_EQ(Extended_traits::relative_distance_tolerance(), 1e-11 * std::ldexp(1., -11));
+  EXPECT_DOUBLE_EQ(Mpfr_traits::relative_distance_tolerance(), 1e-11 * std::ldexp(1., -459));
+  EXPECT_DOUBLE_EQ(Mpfr_traits::relative_window_length_tolerance(), 1e-12 * std::ldexp(1., -459));
+  EXPECT_EQ(Mpfr_traits::relative_saddle_angle_tolerance(), 1e-10);   // angle sums are computed in double
+}
+
 // On a flat convex mesh geodesics are straight: the distances are Euclidean,
 // which 512-bit arithmetic evaluates from the input doubles to 1e-150 or so.
 // Each model is accurate to its own precision.
