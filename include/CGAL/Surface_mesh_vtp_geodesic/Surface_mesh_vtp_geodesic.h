@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/parameters.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/pruning_rules.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Descriptor_indices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Isoline_extraction.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
@@ -123,35 +124,47 @@ public:
     : Surface_mesh_vtp_geodesic(tm, get(vertex_point, tm), traits)
   {}
 
-  /// Prepares the propagation on `tm`; the named parameters `vertex_point_map`
-  /// and `geom_traits` are taken from `np`.
+  /// Prepares the propagation on `tm`, with the named parameters of `np`:
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the points of the vertices}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with key type `vertex_descriptor` and value type `Point_3`}
+  ///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{numbers the vertices from 0; vertices given the same number are one point of
+  ///       the surface. A halfedge data structure cannot hold a vertex where several closed fans of faces
+  ///       meet (a pinch vertex): split it into one vertex per fan and give the copies one number, and
+  ///       geodesics pass through it as through any other non-manifold vertex.}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with key type `vertex_descriptor` and an integer value type}
+  ///     \cgalParamDefault{every vertex its own number}
+  ///     \cgalParamExtra{the numbers must lie in [0, `num_vertices(tm)`), and vertices with the same number
+  ///       must have equal points: otherwise the constructor throws `std::invalid_argument`.}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{geom_traits}
+  ///     \cgalParamDescription{the traits}
+  ///     \cgalParamType{`Geom_traits`}
+  ///     \cgalParamDefault{`Geom_traits()`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   Surface_mesh_vtp_geodesic(const TriangleMesh& tm, const CGAL_NP_CLASS& np)
-    : Surface_mesh_vtp_geodesic(tm,
-        parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
-                                     get_const_property_map(vertex_point, tm)),
-        parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, internal_np::geom_traits)))
-  {}
+    : m_tm(tm),
+      m_vpm(parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                         get_const_property_map(vertex_point, tm))),
+      m_traits(parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, internal_np::geom_traits))),
+      m_vertex_index(tm, vertices(tm)),
+      m_face_index(tm, faces(tm))
+  {
+    build(parameters::get_parameter(np, internal_np::vertex_index));
+  }
 
   Surface_mesh_vtp_geodesic(const TriangleMesh& tm, Vertex_point_map vpm, const Geom_traits& traits)
     : m_tm(tm), m_vpm(vpm), m_traits(traits),
-      m_vertex_index(get(Vertex_index_tag(), tm)),
-      m_face_index(get(Face_index_tag(), tm))
+      m_vertex_index(tm, vertices(tm)),
+      m_face_index(tm, faces(tm))
   {
-    const auto start = std::chrono::steady_clock::now();
-    m_vertices.reserve(num_vertices(tm));
-    for(vertex_descriptor v : vertices(tm)) { put(m_vertex_index, v, m_vertices.size()); m_vertices.push_back(v); }
-    m_mesh.build(tm, m_vertex_index, vpm, m_traits);
-    // The internal mesh numbers faces in the order of faces(tm) and their
-    // halfedges from halfedge(f) on.
-    m_faces.reserve(num_faces(tm));
-    m_halfedges.reserve(3 * num_faces(tm));
-    for(face_descriptor f : faces(tm)) {
-      put(m_face_index, f, m_faces.size());
-      m_faces.push_back(f);
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) m_halfedges.push_back(h);
-    }
-    m_preprocessing_time_s = seconds_since(start);
+    build(internal_np::Param_not_found());
   }
 
   // Queries refer to the internal mesh: not copyable.
@@ -419,23 +432,70 @@ private:
   typedef Surface_mesh_vtp_geodesics_3::internal::Point_source<FT> Point_source;
   typedef Surface_mesh_vtp_geodesics_3::internal::Surface_distance_field<FT> Field;
   typedef Surface_mesh_vtp_geodesics_3::internal::Path_event<FT> Path_event;
-  typedef CGAL::dynamic_vertex_property_t<std::size_t> Vertex_index_tag;
-  typedef CGAL::dynamic_face_property_t<std::size_t> Face_index_tag;
-  typedef typename boost::property_map<TriangleMesh, Vertex_index_tag>::const_type Vertex_index_map;
-  typedef typename boost::property_map<TriangleMesh, Face_index_tag>::const_type Face_index_map;
+  typedef Surface_mesh_vtp_geodesics_3::internal::Descriptor_indices<TriangleMesh, vertex_descriptor> Vertex_indices;
+  typedef Surface_mesh_vtp_geodesics_3::internal::Descriptor_indices<TriangleMesh, face_descriptor> Face_indices;
 
   static double seconds_since(std::chrono::steady_clock::time_point start)
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  internal_index index(vertex_descriptor v) const { return static_cast<internal_index>(get(m_vertex_index, v)); }
+  // Builds the internal mesh, each vertex numbered by `vim` or on its own.
+  template <class VertexIndexMap>
+  void build(const VertexIndexMap& vim)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t n = num_vertices(m_tm);
+    std::size_t internal_vertices = 0;
+    for(vertex_descriptor v : vertices(m_tm)) {
+      const std::size_t i = vertex_number(vim, v, internal_vertices);
+      if(i >= n)
+        throw std::invalid_argument("Surface_mesh_vtp_geodesic: a vertex_index_map value is not in [0, num_vertices(tm))");
+      if(i >= m_vertices.size()) m_vertices.resize(i + 1, Graph_traits::null_vertex());
+      if(m_vertices[i] == Graph_traits::null_vertex()) m_vertices[i] = v;
+      else if(!(get(m_vpm, m_vertices[i]) == get(m_vpm, v)))
+        throw std::invalid_argument("Surface_mesh_vtp_geodesic: vertices with the same vertex_index_map value have different points");
+      m_vertex_index.set(v, static_cast<internal_index>(i));
+      ++internal_vertices;
+    }
+    m_mesh.build(m_tm, [this](vertex_descriptor v) { return m_vertex_index.find(v); }, m_vertices.size(), m_vpm, m_traits);
+    m_faces.reserve(m_mesh.number_of_faces);
+    m_halfedges.reserve(3 * m_mesh.number_of_faces);
+    for(face_descriptor f : faces(m_tm)) {
+      m_face_index.set(f, static_cast<internal_index>(m_faces.size()));
+      m_faces.push_back(f);
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm)) m_halfedges.push_back(h);
+    }
+    m_preprocessing_time_s = seconds_since(start);
+  }
+
+  static std::size_t vertex_number(internal_np::Param_not_found, vertex_descriptor, std::size_t position) { return position; }
+  template <class VertexIndexMap>
+  static std::size_t vertex_number(const VertexIndexMap& vim, vertex_descriptor v, std::size_t)
+  {
+    const auto i = get(vim, v);
+    if constexpr(std::is_signed<decltype(i)>::value)
+      if(i < 0) throw std::invalid_argument("Surface_mesh_vtp_geodesic: a vertex_index_map value is negative");
+    return static_cast<std::size_t>(i);
+  }
+
+  // A descriptor of another mesh (or removed) is refused where it can be told.
+  internal_index index(vertex_descriptor v) const
+  {
+    const internal_index i = m_vertex_index.find(v);
+    if(i == Surface_mesh_vtp_geodesics_3::internal::null_index)
+      throw std::invalid_argument("Surface_mesh_vtp_geodesic: the vertex is not a vertex of the mesh");
+    return i;
+  }
 
   internal_index face_index(face_descriptor f) const
   {
     if(f == Graph_traits::null_face())
       throw std::invalid_argument("Surface_mesh_vtp_geodesic: a location's face is null_face()");
-    return static_cast<internal_index>(get(m_face_index, f));
+    const internal_index i = m_face_index.find(f);
+    if(i == Surface_mesh_vtp_geodesics_3::internal::null_index)
+      throw std::invalid_argument("Surface_mesh_vtp_geodesic: the face is not a face of the mesh");
+    return i;
   }
 
   static std::size_t label(internal_index s)
@@ -576,8 +636,8 @@ private:
   const TriangleMesh& m_tm;
   Vertex_point_map m_vpm;
   Geom_traits m_traits;            // held by value (see CGAL PR #6346)
-  Vertex_index_map m_vertex_index;
-  Face_index_map m_face_index;
+  Vertex_indices m_vertex_index;
+  Face_indices m_face_index;
   std::vector<vertex_descriptor> m_vertices;       // by internal index
   std::vector<face_descriptor> m_faces;            // by internal index
   std::vector<halfedge_descriptor> m_halfedges;    // internal halfedge 3f + k

@@ -12,11 +12,10 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Descriptor_indices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
 #include <CGAL/boost/graph/iterator.h>
-#include <CGAL/boost/graph/properties.h>
-#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/number_type_basic.h>   // CGAL::sqrt and to_double of the basic number types
 #include <CGAL/number_utils.h>
 
@@ -52,15 +51,20 @@ struct Compact_triangle_mesh
   std::vector<Index> corners;
   std::vector<unsigned char> is_pseudo_source;   // border, saddle, non-manifold, zero-area face
 
-  template <class TriangleMesh, class VertexIndexMap, class VertexPointMap, class Traits>
-  void build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, const Traits& traits)
+  // Vertex `v` of `tm` becomes vertex `vertex_index(v)`, in [0, nv): the
+  // vertices given one index are one point of the surface (see
+  // Surface_mesh_vtp_geodesic's `vertex_index_map`).  Faces are numbered in
+  // the order of faces(tm), their halfedges from halfedge(f) on.
+  template <class TriangleMesh, class VertexIndex, class VertexPointMap, class Traits>
+  void build(const TriangleMesh& tm, VertexIndex vertex_index, std::size_t nv, VertexPointMap vpm, const Traits& traits)
   {
     typedef boost::graph_traits<TriangleMesh> GT;
     typedef typename GT::halfedge_descriptor halfedge_descriptor;
     typedef typename GT::face_descriptor face_descriptor;
 
-    number_of_vertices = num_vertices(tm);
-    number_of_faces = num_faces(tm);
+    number_of_vertices = nv;
+    number_of_faces = 0;
+    for(face_descriptor fd : faces(tm)) { (void)fd; ++number_of_faces; }
     const std::size_t nh = 3 * number_of_faces;
     origin.assign(nh, null_index);
     opposite_halfedge.assign(nh, null_index);
@@ -68,8 +72,7 @@ struct Compact_triangle_mesh
     apex_x.assign(nh, FT(0));
     apex_y.assign(nh, FT(0));
 
-    typedef CGAL::dynamic_halfedge_property_t<Index> Halfedge_tag;
-    typename boost::property_map<TriangleMesh, Halfedge_tag>::const_type hid = get(Halfedge_tag(), tm);
+    Descriptor_indices<TriangleMesh, halfedge_descriptor> hid(tm, halfedges(tm));
     std::vector<halfedge_descriptor> first_halfedge;
     first_halfedge.reserve(number_of_faces);
 
@@ -80,8 +83,8 @@ struct Compact_triangle_mesh
       for(halfedge_descriptor h : halfedges_around_face(h0, tm)) {
         if(k == 3)
           throw std::invalid_argument("Surface_mesh_vtp_geodesic: the mesh has a face that is not a triangle");
-        put(hid, h, 3 * f + k);
-        origin[3 * f + k] = static_cast<Index>(get(vim, source(h, tm)));
+        hid.set(h, 3 * f + k);
+        origin[3 * f + k] = vertex_index(source(h, tm));
         ++k;
       }
       if(k != 3)
@@ -96,7 +99,7 @@ struct Compact_triangle_mesh
       for(int k = 0; k < 3; ++k, h = next(h, tm)) {
         const Index ih = 3 * fi + k;
         halfedge_descriptor o = opposite(h, tm);
-        if(!is_border(o, tm)) opposite_halfedge[ih] = get(hid, o);
+        if(!is_border(o, tm)) opposite_halfedge[ih] = hid.find(o);
         typename Traits::Triangle_layout_2 l =
           layout(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
         length[ih] = l.length;
