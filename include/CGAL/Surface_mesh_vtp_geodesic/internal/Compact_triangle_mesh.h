@@ -21,8 +21,11 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -50,6 +53,34 @@ struct Compact_triangle_mesh
   std::vector<Index> corner_begin;
   std::vector<Index> corners;
   std::vector<unsigned char> is_pseudo_source;   // border, saddle, non-manifold, zero-area face
+
+  // A vertex of a zero-area face can lie inside an edge of a face across
+  // it (a flap glued on an edge, a T-junction closed by a sliver): paths
+  // leave it straight into that face.  Sorted by face; empty on most meshes.
+  struct Vertex_on_edge
+  {
+    Index vertex, face;
+    std::array<FT, 3> barycentric;   // the vertex as a point of the face
+  };
+  std::vector<Vertex_on_edge> vertices_on_edges;
+  std::vector<Index> vertices_on_edges_by_vertex;   // positions in vertices_on_edges, by vertex
+
+  template <class Function>
+  void for_each_vertex_on_an_edge_of(Index f, Function fn) const
+  {
+    const auto first = std::lower_bound(vertices_on_edges.begin(), vertices_on_edges.end(), f,
+                                        [](const Vertex_on_edge& e, Index g) { return e.face < g; });
+    for(auto it = first; it != vertices_on_edges.end() && it->face == f; ++it) fn(*it);
+  }
+
+  template <class Function>
+  void for_each_edge_holding_vertex(Index v, Function fn) const
+  {
+    const auto first = std::lower_bound(vertices_on_edges_by_vertex.begin(), vertices_on_edges_by_vertex.end(), v,
+                                        [this](Index i, Index w) { return vertices_on_edges[i].vertex < w; });
+    for(auto it = first; it != vertices_on_edges_by_vertex.end() && vertices_on_edges[*it].vertex == v; ++it)
+      fn(vertices_on_edges[*it]);
+  }
 
   // Vertex `v` of `tm` becomes vertex `vertex_index(v)`, in [0, nv): the
   // vertices given one index are one point of the surface (see
@@ -110,6 +141,7 @@ struct Compact_triangle_mesh
 
     build_vertex_corners();
     classify_vertices(traits);
+    find_vertices_on_edges();
   }
 
   std::size_t memory_bytes() const
@@ -119,6 +151,8 @@ struct Compact_triangle_mesh
   }
 
 private:
+  void find_vertices_on_edges();
+
   void build_vertex_corners()
   {
     corner_begin.assign(number_of_vertices + 1, 0);
@@ -145,8 +179,7 @@ private:
       bool border = false, degenerate = false;
       for(Index c = b; c < e; ++c) {
         const Index h = corners[c];
-        const Index f0 = 3 * face_of(h);
-        if(!(apex_y[f0] > FT(0)) || !(apex_y[f0 + 1] > FT(0)) || !(apex_y[f0 + 2] > FT(0))) degenerate = true;
+        if(is_zero_area_face(*this, face_of(h))) degenerate = true;
         angle_sum += std::atan2(CGAL::to_double(apex_y[h]), CGAL::to_double(apex_x[h]));
         if(opposite_halfedge[h] == null_index || opposite_halfedge[prev_halfedge(h)] == null_index) border = true;
       }
@@ -167,6 +200,102 @@ private:
     }
   }
 };
+
+// The barycentric coordinates of the corner of face h / 3 where h starts.
+template <class FT>
+std::array<FT, 3> corner_barycentric(Index h)
+{
+  std::array<FT, 3> b{{FT(0), FT(0), FT(0)}};   // FT() is NaN for Gmpfr
+  b[h % 3] = FT(1);
+  return b;
+}
+
+// A point of face f in the frame of its halfedge h = 3f + i: corner i at
+// the origin, corner i+1 at (length, 0), corner i+2 at the apex.
+template <class FT>
+void point_in_halfedge_frame(const Compact_triangle_mesh<FT>& mesh, Index h,
+                             const std::array<FT, 3>& b, FT& x, FT& y)
+{
+  const int i = h % 3;
+  const FT& bb = b[(i + 1) % 3];
+  const FT& bc = b[(i + 2) % 3];
+  x = bb * mesh.length[h] + bc * mesh.apex_x[h];
+  y = bc * mesh.apex_y[h];
+}
+
+// As in the pseudo-source classification: a face with a zero apex height
+// (a zero-length edge has the other two along one line).
+template <class FT>
+bool is_zero_area_face(const Compact_triangle_mesh<FT>& mesh, Index f)
+{
+  return !(mesh.apex_y[3 * f] > FT(0)) || !(mesh.apex_y[3 * f + 1] > FT(0)) || !(mesh.apex_y[3 * f + 2] > FT(0));
+}
+
+// Calls fn(face, barycentric) for every face a point of face f lies in: f,
+// the face across the edge it lies on, and, where a face has zero area (its
+// points lie on its edges' common line), the faces across each edge whose
+// segment holds the point, on through zero-area faces.  A path from or to
+// the point may leave through any of them.
+template <class FT, class Function>
+void for_each_face_holding(const Compact_triangle_mesh<FT>& mesh, Index f, const std::array<FT, 3>& b, Function fn)
+{
+  std::vector<std::pair<Index, std::array<FT, 3> > > faces(1, std::make_pair(f, b));
+  for(std::size_t k = 0; k < faces.size(); ++k) {
+    const Index g = faces[k].first;
+    const std::array<FT, 3> bg = faces[k].second;
+    fn(g, bg);
+    const bool flat = is_zero_area_face(mesh, g);
+    if(!flat && k > 0) continue;   // entered through the edge holding the point
+    for(int i = 0; i < 3; ++i) {
+      const Index h = 3 * g + i, o = mesh.opposite_halfedge[h];
+      if(o == null_index) continue;
+      FT t;   // the point's parameter along h, if it lies on h
+      if(!flat) {
+        if(bg[(i + 2) % 3] != FT(0)) continue;
+        t = bg[(i + 1) % 3];
+      } else {
+        if(!(mesh.length[h] > FT(0))) continue;
+        FT x, y;
+        point_in_halfedge_frame(mesh, h, bg, x, y);
+        t = x / mesh.length[h];
+        if(t < FT(0) || t > FT(1)) continue;
+      }
+      const Index n = face_of(o);
+      bool seen = false;
+      for(const auto& e : faces) seen = seen || e.first == n;
+      if(seen) continue;
+      const int j = o % 3;   // o runs from the end of h to its origin
+      std::array<FT, 3> bn;
+      bn[j] = t;
+      bn[(j + 1) % 3] = FT(1) - t;
+      bn[(j + 2) % 3] = FT(0);
+      faces.push_back(std::make_pair(n, bn));
+    }
+  }
+}
+
+template <class FT>
+void Compact_triangle_mesh<FT>::find_vertices_on_edges()
+{
+  vertices_on_edges.clear();
+  for(std::size_t v = 0; v < number_of_vertices; ++v)
+    for(Index c = corner_begin[v]; c < corner_begin[v + 1]; ++c) {
+      const Index h = corners[c];
+      if(!is_zero_area_face(*this, face_of(h))) continue;
+      for_each_face_holding(*this, face_of(h), corner_barycentric<FT>(h), [&](Index g, const std::array<FT, 3>& b) {
+        if(is_zero_area_face(*this, g) || b[0] == FT(1) || b[1] == FT(1) || b[2] == FT(1)) return;
+        for(const Vertex_on_edge& e : vertices_on_edges)
+          if(e.vertex == Index(v) && e.face == g) return;
+        vertices_on_edges.push_back(Vertex_on_edge{Index(v), g, b});
+      });
+    }
+  std::sort(vertices_on_edges.begin(), vertices_on_edges.end(),
+            [](const Vertex_on_edge& a, const Vertex_on_edge& b) { return a.face < b.face; });
+  vertices_on_edges_by_vertex.resize(vertices_on_edges.size());
+  for(std::size_t i = 0; i < vertices_on_edges.size(); ++i) vertices_on_edges_by_vertex[i] = Index(i);
+  std::stable_sort(vertices_on_edges_by_vertex.begin(), vertices_on_edges_by_vertex.end(),
+                   [this](Index a, Index b) { return vertices_on_edges[a].vertex < vertices_on_edges[b].vertex; });
+}
 
 } // namespace internal
 } // namespace Surface_mesh_vtp_geodesics_3

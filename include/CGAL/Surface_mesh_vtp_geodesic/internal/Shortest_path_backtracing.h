@@ -18,6 +18,7 @@
 
 #include <array>
 #include <stdexcept>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
@@ -58,14 +59,16 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, s
   if(start == FT(0)) return true;   // at a source: the path is the point itself
 
   Index excluded = null_index;   // the halfedge the walk just crossed, seen from the new face
+  std::vector<Index> walked;     // the vertices passed
+  if(v != null_index) walked.push_back(v);
   const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;
   for(std::size_t step = 0; step < max_steps; ++step) {
     Witness w;
     if(v != null_index) {
       if(field.is_vertex_source(v) && field.vertex_distance(v) == FT(0)) return true;
-      w = field.best_at_vertex(v, f);
+      w = field.best_at_vertex(v, f, walked);
     } else {
-      w = field.best_in_face(f, b, excluded);
+      w = field.best_in_face(f, b, excluded, null_index, walked);
     }
     switch(w.kind) {
     case Witness::Kind::none:
@@ -77,8 +80,9 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, s
       emit(e);
       return true;
     }
-    case Witness::Kind::corner: {
-      v = mesh.origin[w.halfedge];
+    case Witness::Kind::vertex: {
+      v = w.vertex;
+      walked.push_back(v);
       Event e{Event::Kind::vertex};
       e.vertex = v;
       emit(e);
@@ -90,6 +94,7 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, s
       const FT tolerance = FT(relative_vertex_snapping_tolerance()) * L;
       if(!(w.crossing > tolerance) || !(w.crossing < L - tolerance)) {
         v = mesh.origin[w.crossing > tolerance ? next_halfedge(h) : h];
+        walked.push_back(v);
         Event e{Event::Kind::vertex};
         e.vertex = v;
         emit(e);

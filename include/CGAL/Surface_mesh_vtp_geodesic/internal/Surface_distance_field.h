@@ -12,7 +12,8 @@
 //     of [b0, b1] nearest to the line from the source q to X (c is where
 //     that line crosses the edge when it crosses the interval, and then the
 //     value is the window's own sigma + |q X|);
-//   - over the corners v: D(v) + |v X|;
+//   - over the corners v: D(v) + |v X|, and likewise over the vertices that
+//     lie inside an edge of f, next to zero-area faces;
 //   - over the sources in f: |s X|.
 // Every term is the length of a path on the surface, so the minimum is never
 // too short; pruning removed only rays that are not shortest beyond the
@@ -47,10 +48,11 @@ namespace internal {
 template <class FT>
 struct Distance_witness
 {
-  enum class Kind { none, window, corner, source };
+  enum class Kind { none, window, vertex, source };
   Kind kind = Kind::none;
   FT value = internal::infinity<FT>();
-  Index halfedge = null_index;   // window: the halfedge it entered through; corner: 3f+k, k the corner
+  Index halfedge = null_index;   // window: the halfedge it entered through
+  Index vertex = null_index;     // vertex: the corner of the face, or a vertex inside one of its edges
   FT crossing = FT(0);           // window: where the path crosses that halfedge, from its origin
   Index source = null_index;     // the source the path comes from
   std::array<FT, 3> source_barycentric{};   // kind == source: the source point in the face
@@ -115,30 +117,45 @@ public:
   }
 
   // The smallest term at b in f, skipping the windows recorded on
-  // `excluded_halfedge`.  With `at_corner`, a corner of f, b is that corner:
-  // its own term and the windows on the halfedges through it are skipped
-  // (their paths to it run along the halfedge and reach it from the face
-  // beyond, which is searched in its turn).
+  // `excluded_halfedge`.  With `at_vertex`, b is that vertex, a corner of f
+  // or a point inside one of its edges: its own term and the windows on the
+  // halfedges through it are skipped (their paths to it run along the
+  // halfedge or cross it at the vertex itself, and reach it from the face
+  // beyond, which is searched in its turn).  The terms of the vertices in
+  // `skipped` (those a path walked through: a shortest path passes a vertex
+  // once, and two vertices at one point would send the walk back and forth)
+  // are skipped too.
   Witness best_in_face(Index f, const Barycentric& b, Index excluded_halfedge = null_index,
-                       Index at_corner = null_index) const
+                       Index at_vertex = null_index, const std::vector<Index>& skipped = std::vector<Index>()) const
   {
+    auto is_skipped = [&](Index v) { return v == at_vertex || std::find(skipped.begin(), skipped.end(), v) != skipped.end(); };
     Witness best;
     FT x[3], y[3];
     for(int i = 0; i < 3; ++i) point_in_halfedge_frame(m_mesh, 3 * f + i, b, x[i], y[i]);
+    const bool flat = at_vertex != null_index && is_zero_area_face(m_mesh, f);   // every edge on the vertex's line
     for(int i = 0; i < 3; ++i) {
       const Index h = 3 * f + i, v = m_mesh.origin[h];
-      if(v != at_corner) {
+      if(!is_skipped(v)) {
         const FT d = m_result.distance[v] + CGAL::sqrt(x[i] * x[i] + y[i] * y[i]);
-        if(d < best.value) { best = Witness(); best.kind = Witness::Kind::corner; best.value = d; best.halfedge = h; best.source = m_result.nearest_source[v]; }
+        if(d < best.value) { best = Witness(); best.kind = Witness::Kind::vertex; best.value = d; best.vertex = v; best.source = m_result.nearest_source[v]; }
       }
-      const bool through_corner = at_corner != null_index && (v == at_corner || m_mesh.origin[next_halfedge(h)] == at_corner);
-      if(h == excluded_halfedge || through_corner) continue;
+      const bool through_vertex = at_vertex != null_index &&
+        (flat || v == at_vertex || m_mesh.origin[next_halfedge(h)] == at_vertex || b[(i + 2) % 3] == FT(0));
+      if(h == excluded_halfedge || through_vertex) continue;
       m_result.windows.for_each(h, [&](const Recorded_window<FT>& r) {
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
         if(d < best.value) { best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source; }
       });
     }
+    m_mesh.for_each_vertex_on_an_edge_of(f, [&](const typename Mesh::Vertex_on_edge& e) {
+      if(is_skipped(e.vertex)) return;
+      FT vx, vy;
+      point_in_halfedge_frame(m_mesh, 3 * f, e.barycentric, vx, vy);
+      const FT dx = vx - x[0], dy = vy - y[0];
+      const FT d = m_result.distance[e.vertex] + CGAL::sqrt(dx * dx + dy * dy);
+      if(d < best.value) { best = Witness(); best.kind = Witness::Kind::vertex; best.value = d; best.vertex = e.vertex; best.source = m_result.nearest_source[e.vertex]; }
+    });
     const auto range = std::equal_range(m_face_sources.begin(), m_face_sources.end(),
                                         Face_source(f, null_index, Barycentric()), face_order);
     for(auto it = range.first; it != range.second; ++it) {
@@ -152,15 +169,20 @@ public:
   }
 
   // Where the distance of vertex v comes from: the smallest term at v over
-  // its faces, v itself excluded.
-  Witness best_at_vertex(Index v, Index& face) const
+  // its faces and over the faces it lies inside an edge of, v itself and
+  // the vertices of `skipped` excluded.
+  Witness best_at_vertex(Index v, Index& face, const std::vector<Index>& skipped = std::vector<Index>()) const
   {
     Witness best;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index h = m_mesh.corners[c], f = face_of(h);
-      const Witness w = best_in_face(f, corner_barycentric<FT>(h), null_index, v);
+      const Witness w = best_in_face(f, corner_barycentric<FT>(h), null_index, v, skipped);
       if(w.value < best.value) { best = w; face = f; }
     }
+    m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) {
+      const Witness w = best_in_face(e.face, e.barycentric, null_index, v, skipped);
+      if(w.value < best.value) { best = w; face = e.face; }
+    });
     return best;
   }
 

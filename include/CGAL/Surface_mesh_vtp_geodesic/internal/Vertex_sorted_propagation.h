@@ -151,7 +151,7 @@ public:
         m_is_source[s.vertex] = 1;
         update_distance(s.vertex, FT(0), label);
       } else {
-        for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, label); });
+        for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, FT(0), label); });
       }
     }
 
@@ -341,7 +341,11 @@ private:
   // Pseudo-sources
 
   // The source or pseudo-source v sends one window over each edge opposite
-  // to it, and its distance along each incident edge.
+  // to it, and its distance along each incident edge.  Over the edge
+  // opposite to v in a zero-area face the window lies along its edge's line
+  // (it goes on along that line through zero-area faces); and v may lie
+  // inside an edge of a face beyond: it sends windows into that face as a
+  // source at that point of the edge.
   void emit_pseudo_source_windows(Index v)
   {
     const FT sigma = (*m_distance)[v];
@@ -382,13 +386,17 @@ private:
       m_output.push_back(w);
       deliver(target, Side::left);
     }
+    m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) {
+      emit_point_source_windows(e.face, e.barycentric, sigma, source);
+    });
   }
 
-  // A source at a point of face f sends its distance to the corners and one
-  // window over each edge that does not contain it.  The point is inside
-  // the face last crossed, not on its boundary path, so the windows' keys
-  // are unknown: the full range, which only the pointwise tests use.
-  void emit_point_source_windows(Index f, const std::array<FT, 3>& b, Index source)
+  // A source at a point of face f, at distance sigma from the nearest
+  // source, sends its distance to the corners and one window over each
+  // edge that does not contain it.  The point is inside the face last
+  // crossed, not on its boundary path, so the windows' keys are unknown:
+  // the full range, which only the pointwise tests use.
+  void emit_point_source_windows(Index f, const std::array<FT, 3>& b, const FT& sigma, Index source)
   {
     m_secondary = false;
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
@@ -396,7 +404,7 @@ private:
       point_in_halfedge_frame(m_mesh, h, b, x, y);
       const FT L = m_mesh.length[h];
       const FT to_origin = CGAL::sqrt(x * x + y * y), to_end = CGAL::sqrt((L - x) * (L - x) + y * y);
-      update_distance(m_mesh.origin[h], to_origin, source);
+      update_distance(m_mesh.origin[h], sigma + to_origin, source);
       const Index target = m_mesh.opposite_halfedge[h];
       if(b[(h + 2) % 3] == FT(0) || target == null_index || !(L > FT(0))) continue;   // on this edge, or no face beyond
 
@@ -404,7 +412,7 @@ private:
       w.b0 = FT(0); w.b1 = L;                    // in the frame of target: B -> A
       w.px = L - x; w.py = -y;
       w.d0 = to_end; w.d1 = to_origin;
-      w.sigma = FT(0);
+      w.sigma = sigma;
       w.source = source;
       w.k0 = -infinity(); w.k1 = infinity();
       w.exact0 = w.exact1 = false;

@@ -1,0 +1,366 @@
+// Degenerate and extreme input: zero-area faces (flaps glued on boundary
+// edges, T-junctions closed by slivers, several in a row, zero-length
+// edges), needles, the whole range of double (scale), non-manifold vertices,
+// meshes with removed elements.  On flat convex domains the oracle is the
+// straight-line distance, so every digit can be checked; on real meshes a
+// zero-area face must not change the distances at the old vertices.
+
+#include "vtp_test_meshes.h"
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+using namespace vtp_test;
+
+namespace {
+
+typedef CGAL::Surface_mesh_vtp_geodesic<Mesh> Geodesic;
+typedef Geodesic::Face_location Face_location;
+
+double euclid(const Point_3& a, const Point_3& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
+
+// A triangle soup that is edited, then turned into a Surface_mesh whose
+// vertex i is point i and whose face k is triangle k.
+struct Soup
+{
+  std::vector<Point_3> points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+
+  Mesh mesh() const
+  {
+    Mesh m;
+    for(const Point_3& p : points) m.add_vertex(p);
+    for(const auto& t : triangles) {
+      const auto f = m.add_face(vd(t[0]), vd(t[1]), vd(t[2]));
+      EXPECT_NE(f, Mesh::null_face()) << "triangle " << t[0] << " " << t[1] << " " << t[2];
+    }
+    return m;
+  }
+
+  static vertex_descriptor vd(std::size_t i) { return vertex_descriptor(static_cast<Mesh::size_type>(i)); }
+
+  std::size_t add_point(const Point_3& p)
+  {
+    points.push_back(p);
+    return points.size() - 1;
+  }
+
+  // Splits triangle k = (u, v, y) at C = (1 - t) u + t v, lifted by `height`
+  // times |uv| towards y (0: C on uv), into (u, v, C) -- zero-area for
+  // height 0 (up to the rounding of C), a needle otherwise -- (u, C, y) and
+  // (C, v, y).  In the plane z = 0, a split that would fold a face over
+  // (rounding puts C on the wrong side) is not made: returns false.
+  bool split_edge_of(std::size_t k, int edge, double t, double height = 0)
+  {
+    const std::array<std::size_t, 3> tri = triangles[k];
+    const std::size_t u = tri[edge], v = tri[(edge + 1) % 3], y = tri[(edge + 2) % 3];
+    const Vector_3 uv = points[v] - points[u];
+    Vector_3 up = CGAL::NULL_VECTOR;
+    if(height != 0) {
+      const Vector_3 uy = points[y] - points[u];
+      const Vector_3 n = CGAL::cross_product(CGAL::cross_product(uv, uy), uv);
+      if(n.squared_length() == 0) return false;   // a zero-area face has no side to lift C towards
+      up = n * (height * std::sqrt(uv.squared_length()) / std::sqrt(n.squared_length()));
+    }
+    const Point_3 c = points[u] + t * uv + up;
+    if(is_planar()) {
+      auto xy = [](const Point_3& p) { return K::Point_2(p.x(), p.y()); };
+      for(const auto& abc : {std::array<Point_3, 3>{{points[u], points[v], c}}, std::array<Point_3, 3>{{points[u], c, points[y]}},
+                             std::array<Point_3, 3>{{c, points[v], points[y]}}})
+        if(CGAL::orientation(xy(abc[0]), xy(abc[1]), xy(abc[2])) == CGAL::NEGATIVE) return false;
+    }
+    const std::size_t ci = add_point(c);
+    triangles[k] = {{u, v, ci}};
+    triangles.push_back({{u, ci, y}});
+    triangles.push_back({{ci, v, y}});
+    return true;
+  }
+
+  bool is_planar() const
+  {
+    for(const Point_3& p : points) if(p.z() != 0) return false;
+    return true;
+  }
+
+  // Glues the zero-area flap (v, u, C), C = (1 - t) u + t v, on the border
+  // edge u -> v of triangle k.
+  std::size_t add_flap(std::size_t k, int edge, double t)
+  {
+    const std::size_t u = triangles[k][edge], v = triangles[k][(edge + 1) % 3];
+    const std::size_t c = add_point(points[u] + t * (points[v] - points[u]));
+    triangles.push_back({{v, u, c}});
+    return c;
+  }
+};
+
+// The square [0, 1]^2 cut into n x n cells of two triangles each.
+Soup flat_square(int n)
+{
+  Soup s;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) s.add_point(Point_3(double(i) / n, double(j) / n, 0));
+  auto at = [n](int i, int j) { return std::size_t(j * (n + 1) + i); };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      s.triangles.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}});
+      s.triangles.push_back({{at(i, j), at(i + 1, j + 1), at(i, j + 1)}});
+    }
+  return s;
+}
+
+// Makes `count` splits of random faces at random points of their edges,
+// `height` as in Soup::split_edge_of.
+void split_at_random(Soup& s, int count, unsigned seed, double height)
+{
+  std::mt19937 rng(seed);
+  int made = 0;
+  for(int attempt = 0; made < count && attempt < 100 * count; ++attempt) {
+    const std::size_t k = std::uniform_int_distribution<std::size_t>(0, s.triangles.size() - 1)(rng);
+    if(s.split_edge_of(k, attempt % 3, std::uniform_real_distribution<double>(0.05, 0.95)(rng), height)) ++made;
+  }
+  EXPECT_EQ(made, count);
+}
+
+// Which edges of triangle k lie on the border of the soup.
+std::vector<int> border_edges(const Soup& s, std::size_t k)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> count;
+  for(const auto& t : s.triangles)
+    for(int e = 0; e < 3; ++e) ++count[std::minmax(t[e], t[(e + 1) % 3])];
+  std::vector<int> out;
+  for(int e = 0; e < 3; ++e)
+    if(count[std::minmax(s.triangles[k][e], s.triangles[k][(e + 1) % 3])] == 1) out.push_back(e);
+  return out;
+}
+
+// Distances from `source` (a vertex or a face location) to every vertex and
+// to `queries`, against the straight-line distance from `at`.
+::testing::AssertionResult is_euclidean(const Mesh& m, const Point_3& at, double tol,
+                                        const std::function<void(Geodesic&)>& add_source,
+                                        const std::vector<Face_location>& queries = {})
+{
+  Geodesic g(m);
+  add_source(g);
+  g.propagate();
+  std::vector<double> d, ref;
+  for(vertex_descriptor v : vertices(m)) {
+    d.push_back(g.distance(v));
+    ref.push_back(euclid(m.point(v), at));
+  }
+  ::testing::AssertionResult r = distances_match(d, ref, tol, "straight line");
+  if(!r) return r;
+  for(const Face_location& q : queries) {
+    const double dq = g.distance(q);
+    const double eq = euclid(CGAL::Polygon_mesh_processing::construct_point(q, m), at);
+    if(!(std::abs(dq - eq) <= tol))
+      return ::testing::AssertionFailure() << "query in face " << std::size_t(q.first) << ": got "
+                                           << std::setprecision(17) << dq << ", straight line " << eq;
+    std::vector<Point_3> path;
+    g.shortest_path_points_to_source_points(q, std::back_inserter(path));
+    double length = 0;
+    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    if(!(std::abs(length - dq) <= tol))
+      return ::testing::AssertionFailure() << "path from face " << std::size_t(q.first) << ": length "
+                                           << std::setprecision(17) << length << ", distance " << dq;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+std::vector<Face_location> locations_in_every_face(const Mesh& m, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Face_location> out;
+  for(auto f : faces(m)) {
+    double a = u(rng), b = u(rng);
+    if(a + b > 1) { a = 1 - a; b = 1 - b; }
+    out.push_back(Face_location(f, {{a, b, 1 - a - b}}));
+  }
+  return out;
+}
+
+// Every kind of source on every degenerate configuration of `s`: its new
+// vertices, face points of its zero-area faces and a few other vertices.
+void expect_flat_distances(const Soup& s, std::size_t first_new_vertex, const std::string& what)
+{
+  const Mesh m = s.mesh();
+  const double tol = 1e-12 * bbox_diagonal(m);
+  const std::vector<Face_location> queries = locations_in_every_face(m, 7);
+  std::vector<std::size_t> vertex_sources;
+  for(std::size_t v = first_new_vertex; v < s.points.size(); ++v) vertex_sources.push_back(v);
+  vertex_sources.push_back(0);
+  vertex_sources.push_back(first_new_vertex / 2);
+  for(std::size_t v : vertex_sources)
+    EXPECT_TRUE(is_euclidean(m, s.points[v], tol, [&](Geodesic& g) { g.add_source(Soup::vd(v)); }, queries))
+      << what << ", source vertex " << v;
+  // Face and edge points of the zero-area and needle faces (the first faces split or added).
+  int checked = 0;
+  for(std::size_t k = 0; k < s.triangles.size() && checked < 12; ++k) {
+    const auto& t = s.triangles[k];
+    const double area = std::sqrt(CGAL::squared_area(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
+    if(area > 1e-6) continue;
+    ++checked;
+    const Mesh::Face_index f(static_cast<Mesh::size_type>(k));
+    for(const std::array<double, 3>& b : {std::array<double, 3>{{0.2, 0.3, 0.5}}, std::array<double, 3>{{0.5, 0.5, 0}},
+                                          std::array<double, 3>{{0, 0.25, 0.75}}}) {
+      const Face_location l(f, b);
+      const Point_3 p = CGAL::Polygon_mesh_processing::construct_point(l, m);
+      EXPECT_TRUE(is_euclidean(m, p, tol, [&](Geodesic& g) { g.add_source(l); }, queries))
+        << what << ", source in face " << k << " at " << b[0] << "," << b[1] << "," << b[2];
+    }
+  }
+}
+
+TEST(Zero_area_faces, flap_on_a_border_edge_from_its_middle_vertex)
+{
+  // The reproduction of the issue: vertex 2 in the middle of the border edge 0-1.
+  Soup s;
+  for(const Point_3& p : {Point_3(0, 0, 0), Point_3(2, 0, 0), Point_3(1, 0, 0), Point_3(2, 2, 0), Point_3(0, 2, 0)})
+    s.add_point(p);
+  s.triangles = {{{1, 0, 2}}, {{0, 1, 3}}, {{0, 3, 4}}};
+  const Mesh m = s.mesh();
+  Geodesic g(m);
+  g.add_source(Soup::vd(2));
+  g.propagate();
+  EXPECT_DOUBLE_EQ(g.distance(Soup::vd(4)), std::sqrt(5.));
+  expect_flat_distances(s, 2, "one flap");
+}
+
+TEST(Zero_area_faces, flaps_on_many_border_edges_of_a_flat_square)
+{
+  Soup s = flat_square(6);
+  const std::size_t first_new = s.points.size();
+  std::mt19937 rng(3);
+  const std::size_t n = s.triangles.size();
+  for(std::size_t k = 0; k < n; ++k)
+    for(int e : border_edges(s, k)) s.add_flap(k, e, std::uniform_real_distribution<double>(0.1, 0.9)(rng));
+  expect_flat_distances(s, first_new, "flaps on the border");
+}
+
+TEST(Zero_area_faces, t_junctions_closed_by_slivers_inside_a_flat_square)
+{
+  Soup s = flat_square(5);
+  const std::size_t first_new = s.points.size();
+  split_at_random(s, 12, 5, 0);
+  expect_flat_distances(s, first_new, "slivers inside");
+}
+
+TEST(Zero_area_faces, several_slivers_in_a_row_and_zero_length_edges)
+{
+  Soup s = flat_square(4);
+  const std::size_t first_new = s.points.size();
+  // Split the same edge again and again: slivers glued to slivers.
+  // Faces 8, 10, ... have a horizontal first edge: C lies on it exactly.
+  std::size_t k = 8;
+  for(int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(s.split_edge_of(k, 0, 0.375));
+    k = s.triangles.size() - 2;   // (u, C, y): split its edge u-C in turn
+  }
+  // A sliver split along its own edge (zero-area next to zero-area) and a zero-length edge.
+  ASSERT_TRUE(s.split_edge_of(8, 1, 0.5));
+  ASSERT_TRUE(s.split_edge_of(2, 0, 0.0));
+  expect_flat_distances(s, first_new, "slivers in a row");
+}
+
+TEST(Needle_faces, needles_inside_a_flat_square)
+{
+  Soup s = flat_square(5);
+  const std::size_t first_new = s.points.size();
+  split_at_random(s, 6, 11, 1e-9);
+  split_at_random(s, 6, 13, 1e-15);
+  expect_flat_distances(s, first_new, "needles");
+}
+
+// Flaps on the border, slivers and needles inside, on top of each other.
+Soup mixed_degenerate_square(unsigned seed)
+{
+  Soup s = flat_square(4);
+  std::mt19937 rng(seed);
+  const std::size_t n = s.triangles.size();
+  for(std::size_t k = 0; k < n; ++k)
+    for(int e : border_edges(s, k))
+      if(rng() % 2) s.add_flap(k, e, std::uniform_real_distribution<double>(0.1, 0.9)(rng));
+  split_at_random(s, 6, seed + 1, 0);
+  split_at_random(s, 4, seed + 2, 1e-13);
+  split_at_random(s, 4, seed + 3, 0);
+  return s;
+}
+
+TEST(Zero_area_faces, mixed_degenerate_squares)
+{
+  for(unsigned seed = 1; seed <= 8; ++seed) {
+    const Soup s = mixed_degenerate_square(seed);
+    expect_flat_distances(s, 25, "mixed, seed " + std::to_string(seed));
+  }
+}
+
+// Every rule set handles them alike (they share the emission, not the pruning).
+template <class Rules>
+void expect_rule_set_is_euclidean(const Soup& s, std::size_t first_new_vertex)
+{
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> Traits;
+  const Mesh m = s.mesh();
+  const double tol = 1e-12 * bbox_diagonal(m);
+  for(std::size_t v = first_new_vertex; v < s.points.size(); ++v) {
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> g(m);
+    g.add_source(Soup::vd(v));
+    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    std::vector<double> d, ref;
+    for(vertex_descriptor w : vertices(m)) { d.push_back(g.distance(w)); ref.push_back(euclid(m.point(w), s.points[v])); }
+    EXPECT_TRUE(distances_match(d, ref, tol, "straight line")) << Rules::name() << ", source vertex " << v;
+  }
+}
+
+TEST(Zero_area_faces, every_rule_set_on_a_mixed_square)
+{
+  namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
+  const Soup s = mixed_degenerate_square(9);
+  expect_rule_set_is_euclidean<R::Exhaustive_pruning>(s, 25);
+  expect_rule_set_is_euclidean<R::Chen_han_pruning>(s, 25);
+  expect_rule_set_is_euclidean<R::Mmp_trimming>(s, 25);
+  expect_rule_set_is_euclidean<R::Vtp_trimming>(s, 25);
+  expect_rule_set_is_euclidean<R::Without_rules_2_3_pruning>(s, 25);
+}
+
+TEST(Zero_area_faces, slivers_do_not_change_the_distances_of_a_real_mesh)
+{
+  const std::shared_ptr<const Mesh> original = cached_cgal_mesh("elephant.off");
+  ASSERT_TRUE(original);
+  Soup s;
+  for(vertex_descriptor v : vertices(*original)) s.add_point(original->point(v));
+  for(auto f : faces(*original)) {
+    std::array<std::size_t, 3> t;
+    int i = 0;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, *original), *original)) t[i++] = std::size_t(v);
+    s.triangles.push_back(t);
+  }
+  const std::size_t n = s.points.size(), first_face = 100;
+  const std::array<std::size_t, 3> split = s.triangles[first_face];
+  s.split_edge_of(first_face, 0, 0.3);   // vertex n, at 0.3 from corner 0 to corner 1
+  split_at_random(s, 200, 17, 0);
+  const Mesh m = s.mesh();
+  const double tol = 1e-12 * bbox_diagonal(m);
+  for(std::size_t source : {std::size_t(0), std::size_t(1000)}) {
+    const std::vector<double> before = vtp_distances(*original, Soup::vd(source));
+    const std::vector<double> after = vtp_distances(m, Soup::vd(source));
+    EXPECT_TRUE(distances_match(std::vector<double>(after.begin(), after.begin() + n), before, tol, "without slivers"))
+      << "source " << source;
+  }
+  // The new vertex is the point of the original edge it was put on.
+  const Mesh::Face_index f(static_cast<Mesh::size_type>(first_face));
+  std::array<double, 3> b{{0, 0, 0}};
+  int corner = 0;
+  for(auto h : halfedges_around_face(halfedge(f, *original), *original)) {
+    if(std::size_t(source(h, *original)) == split[0]) b[corner] = 0.7;
+    if(std::size_t(source(h, *original)) == split[1]) b[corner] = 0.3;
+    ++corner;
+  }
+  Geodesic from_edge_point(*original);
+  from_edge_point.add_source(Face_location(f, b));
+  from_edge_point.propagate();
+  std::vector<double> before;
+  for(vertex_descriptor v : vertices(*original)) before.push_back(from_edge_point.distance(v));
+  const std::vector<double> after = vtp_distances(m, Soup::vd(n));
+  EXPECT_TRUE(distances_match(std::vector<double>(after.begin(), after.begin() + n), before, tol, "from the edge point"));
+}
+
+} // namespace
