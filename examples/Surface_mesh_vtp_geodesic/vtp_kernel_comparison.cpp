@@ -4,6 +4,9 @@
 //
 //   vtp_kernel_comparison [MESH] [--source V] [--bits B]
 //
+// With no MESH it runs on CGAL's elephant.off, shipped in data/ beside this
+// file, or on an embedded cube if no copy is found (default_mesh.h).
+//
 // Prints, per model, the time of one propagation (vertex distances only),
 // the windows propagated, and the largest and mean difference from the
 // reference, relative to the largest distance.
@@ -17,6 +20,7 @@
 // (A Gmpfr made from a double holds 512 bits whatever the default precision,
 // so the propagation runs at 512 bits at least: --bits starts there.)
 
+#include "default_mesh.h"
 #include "read_triangle_mesh.h"
 
 #include <CGAL/Cartesian_converter.h>
@@ -89,7 +93,7 @@ void print(const char* name, const Result& r, const Result& reference)
 
 int main(int argc, char** argv)
 {
-  std::string path = SMVG_DEFAULT_MESH;
+  std::string path = Smvg_example::find_default_mesh();
   long long source = 0;
   int bits = 512;
   for(int i = 1; i < argc; ++i) {
@@ -108,7 +112,13 @@ int main(int argc, char** argv)
   }
   Mesh mesh;
   std::string error;
-  if(!Smvg_example::read_triangle_mesh(path, mesh, error)) { std::fprintf(stderr, "vtp_kernel_comparison: %s\n", error.c_str()); return 1; }
+  if(path.empty()) {
+    Smvg_example::make_embedded_mesh(mesh);
+    path = "(the embedded unit cube: no data/elephant.off found)";
+  } else if(!Smvg_example::read_triangle_mesh(path, mesh, error)) {
+    std::fprintf(stderr, "vtp_kernel_comparison: %s\n", error.c_str());
+    return 1;
+  }
   if(source < 0 || source >= static_cast<long long>(num_vertices(mesh))) { std::fprintf(stderr, "vtp_kernel_comparison: source out of range\n"); return 1; }
   if(bits < 512 || bits > 8192) { std::fprintf(stderr, "vtp_kernel_comparison: --bits takes 512 to 8192\n"); return 1; }
   const vertex_descriptor s(static_cast<Mesh::size_type>(source));

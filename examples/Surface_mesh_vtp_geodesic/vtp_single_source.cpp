@@ -3,8 +3,8 @@
 //
 //   vtp_single_source [MESH]
 //
-// With no argument, reads the mesh named by the compile definition
-// SMVG_DEFAULT_MESH or, without it, CGAL's "meshes/elephant.off".
+// With no argument it runs on CGAL's elephant.off, shipped in data/ beside
+// this file, or on an embedded cube if no copy is found (default_mesh.h).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -12,6 +12,8 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
+
+#include "default_mesh.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -24,16 +26,17 @@ typedef CGAL::Surface_mesh_vtp_geodesic<Mesh>               Vtp_geodesic;
 
 int main(int argc, char* argv[])
 {
-#ifdef SMVG_DEFAULT_MESH
-  const std::string filename = (argc > 1) ? argv[1] : SMVG_DEFAULT_MESH;
-#else
-  const std::string filename = (argc > 1) ? argv[1] : CGAL::data_file_path("meshes/elephant.off");
-#endif
+  const std::string filename = (argc > 1) ? argv[1] : Smvg_example::find_default_mesh();
 
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(filename, mesh) || !CGAL::is_triangle_mesh(mesh)) {
+  if(filename.empty()) {
+    Smvg_example::make_embedded_mesh(mesh);
+    std::cout << "Mesh: the embedded unit cube (no data/elephant.off found)\n";
+  } else if(!CGAL::IO::read_polygon_mesh(filename, mesh) || !CGAL::is_triangle_mesh(mesh)) {
     std::cerr << "Invalid input: " << filename << " is not a readable triangle mesh." << std::endl;
     return EXIT_FAILURE;
+  } else {
+    std::cout << "Mesh: " << filename << "\n";
   }
 
   // The distance map: one double per vertex.

@@ -1,14 +1,22 @@
 // Sources and queries anywhere on the surface: a source inside a face and one
 // on a vertex, the distance at a point of a face, the shortest path from it
 // (as points and as surface events), and isolines written as polylines.
+//
+//   vtp_surface_queries [MESH]
+//
+// With no argument it runs on CGAL's elephant.off, shipped in data/ beside
+// this file, or on an embedded cube if no copy is found (default_mesh.h).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
 
+#include "default_mesh.h"
+
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -29,11 +37,16 @@ struct Print_events
 
 int main(int argc, char** argv)
 {
-  const char* filename = argc > 1 ? argv[1] : SMVG_DEFAULT_MESH;
+  const std::string filename = argc > 1 ? argv[1] : Smvg_example::find_default_mesh();
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(filename, mesh) || !CGAL::is_triangle_mesh(mesh)) {
+  if(filename.empty()) {
+    Smvg_example::make_embedded_mesh(mesh);
+    std::cout << "mesh: the embedded unit cube (no data/elephant.off found)\n";
+  } else if(!CGAL::IO::read_polygon_mesh(filename, mesh) || !CGAL::is_triangle_mesh(mesh)) {
     std::cerr << "cannot read a triangle mesh from " << filename << "\n";
     return 1;
+  } else {
+    std::cout << "mesh: " << filename << "\n";
   }
 
   Geodesic geodesic(mesh);
