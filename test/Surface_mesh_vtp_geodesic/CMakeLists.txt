@@ -44,6 +44,17 @@ add_test(NAME exact_kernel_is_refused
 set_tests_properties(exact_kernel_is_refused PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "the traits' FT must be a floating-point type with a square root")
 
+# An isolines() output iterator of the wrong value type is refused at compile
+# time, by each overload, with what it writes.
+add_executable(isolines_wrong_output EXCLUDE_FROM_ALL isolines_wrong_output.cpp)
+target_link_libraries(isolines_wrong_output PRIVATE CGAL::Surface_mesh_vtp_geodesic)
+add_test(NAME isolines_wrong_output_is_refused
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=isolines_wrong_output
+    "-DEXPECTED_1=isolines\\(levels, out\\) writes std::pair<FT, std::vector<Point_3> >"
+    "-DEXPECTED_2=isolines\\(level, out\\) writes each polyline as std::vector<Point_3>"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_compile_error.cmake)
+set_tests_properties(isolines_wrong_output_is_refused PROPERTIES LABELS unit)
+
 # The command-line tool: bad input must give one line on stderr, a non-zero
 # exit and no output file; a good run one distance per vertex.
 if(TARGET vtp_geodesic_distances)

@@ -35,6 +35,7 @@
 #include <array>
 #include <chrono>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -359,9 +360,16 @@ public:
   /// Every point lies on the exact level set; each face is split into
   /// `subdivisions` x `subdivisions` parts to follow the curves.  Levels at
   /// or beyond the bound of a bounded or targeted propagation give nothing.
+  /// \tparam OutputIterator an output iterator accepting `std::vector<Point_3>`;
+  ///         for a back, front or plain insert iterator or a pointer, a value type
+  ///         that does not accept it is refused at compile time (`static_assert`).
   template <class OutputIterator>
   OutputIterator isolines(const FT& level, OutputIterator out, std::size_t subdivisions = 4) const
   {
+    static_assert(Output_accepts<OutputIterator, std::vector<Point_3> >::value,
+                  "Surface_mesh_vtp_geodesic::isolines(level, out) writes each polyline as std::vector<Point_3>: "
+                  "out must accept it (isolines(levels, out), with a range of levels, writes "
+                  "std::pair<FT, std::vector<Point_3> >)");
     const FT one[] = { level };
     std::vector<std::pair<FT, std::vector<Point_3> > > lines;
     isolines(one, std::back_inserter(lines), subdivisions);
@@ -372,10 +380,18 @@ public:
   /// The isolines of every level of `levels`, written to `out` as
   /// `std::pair<FT, std::vector<Point_3> >` (level, polyline), in the order
   /// of `levels`; faster than one call per level.
+  /// \tparam OutputIterator an output iterator accepting `std::pair<FT, std::vector<Point_3> >`;
+  ///         for a back, front or plain insert iterator or a pointer, a value type
+  ///         that does not accept it (such as `std::vector<Point_3>`, what the
+  ///         one-level overload writes) is refused at compile time (`static_assert`).
   template <class LevelRange, class OutputIterator>
   OutputIterator isolines(const LevelRange& levels, OutputIterator out, std::size_t subdivisions = 4,
                           typename std::enable_if<boost::has_range_const_iterator<LevelRange>::value>::type* = nullptr) const
   {
+    static_assert(Output_accepts<OutputIterator, std::pair<FT, std::vector<Point_3> > >::value,
+                  "Surface_mesh_vtp_geodesic::isolines(levels, out) writes std::pair<FT, std::vector<Point_3> > "
+                  "(level, polyline): out must accept it (isolines(level, out), with one level, writes "
+                  "std::vector<Point_3>)");
     const Field& f = field();
     std::vector<FT> kept;
     for(const FT& l : levels) if(l >= FT(0) && l < m_result.exact_bound) kept.push_back(l);
@@ -423,6 +439,24 @@ private:
   typedef CGAL::dynamic_face_property_t<std::size_t> Face_index_tag;
   typedef typename boost::property_map<TriangleMesh, Vertex_index_tag>::const_type Vertex_index_map;
   typedef typename boost::property_map<TriangleMesh, Face_index_tag>::const_type Face_index_map;
+
+  // Whether an output iterator accepts a `Written`, where its type tells:
+  // the container's value type for insert iterators, the pointee for a
+  // pointer.  Other iterators (streams, function output iterators) are let
+  // through: the assignment itself will say.
+  template <class OutputIterator, class Written>
+  struct Output_accepts : std::true_type {};
+  template <class Container, class Written>
+  struct Output_accepts<std::back_insert_iterator<Container>, Written>
+    : std::is_convertible<Written, typename Container::value_type> {};
+  template <class Container, class Written>
+  struct Output_accepts<std::front_insert_iterator<Container>, Written>
+    : std::is_convertible<Written, typename Container::value_type> {};
+  template <class Container, class Written>
+  struct Output_accepts<std::insert_iterator<Container>, Written>
+    : std::is_convertible<Written, typename Container::value_type> {};
+  template <class T, class Written>
+  struct Output_accepts<T*, Written> : std::is_assignable<T&, Written> {};
 
   static double seconds_since(std::chrono::steady_clock::time_point start)
   {
