@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Installs the Debian packages the build, the tests and the benchmark need.
+# Installs the Debian packages the build, the tests and the benchmark need,
+# and those of scripts/build-docs.sh (doxygen, graphviz, bibtex from
+# texlive-binaries) and scripts/render-distance-field.py (python3-matplotlib).
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
 $SUDO apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
   g++ cmake make ccache libcgal-dev libcgal-demo libboost-dev libeigen3-dev \
-  libgtest-dev libgmp-dev libmpfr-dev >/dev/null
+  libgtest-dev libgmp-dev libmpfr-dev \
+  doxygen graphviz texlive-binaries python3-matplotlib >/dev/null

@@ -9,8 +9,12 @@ and tolerances required by the traits parameter of `CGAL::Surface_mesh_vtp_geode
 The propagation reads the geometry of the mesh exactly once: when the class is
 constructed it lays out every face in the frames of its three edges with
 `Compute_triangle_layout_2`. It stores the layouts as `FT`, and everything
-after that is arithmetic on `FT` and `CGAL::sqrt()`. It compares path lengths
-with the relative margin `relative_distance_tolerance()`. The traits class is
+after that is arithmetic on `FT` and `CGAL::sqrt()`. Every pruning decision
+compares path lengths with `Path_length_comparison`: with the relative margin
+`relative_distance_tolerance()` in the default model, in interval arithmetic in
+the filtered one. Three tags select the variant of the algorithm at compile
+time: the rule set (`Pruning_rules`), the secondary merger (`Secondary_merge`)
+and the wavefront management (`Wavefront_management`). The traits class is
 held by value.
 
 \cgalRefines{CopyConstructible}
@@ -18,6 +22,7 @@ held by value.
 It must also be default constructible if no traits object is passed to the constructor.
 
 \cgalHasModel `CGAL::Surface_mesh_vtp_geodesic_traits<K, PruningRules, SecondaryMerge, WavefrontManagement>`
+\cgalHasModel `CGAL::Surface_mesh_vtp_geodesic_filtered_traits<K, PruningRules, SecondaryMerge, WavefrontManagement>`
 */
 class SurfaceMeshVtpGeodesicTraits_3
 {
@@ -28,24 +33,38 @@ public:
 
   /// The number type. It must be a floating-point type: `CGAL::sqrt()`,
   /// `CGAL::to_double()` and `std::numeric_limits<FT>::infinity()` must be
-  /// defined for it (`double` in both recommended kernels).
+  /// defined for it: `double` (both recommended kernels), `long double` or
+  /// `CGAL::Gmpfr`. An exact number type (`Algebraic_structure_traits<FT>::Is_exact`)
+  /// or one without a square root is refused at compile time by `CGAL::Surface_mesh_vtp_geodesic`.
   typedef unspecified_type FT;
 
   /// The 3D point type. It must be the value type of the vertex point map.
   typedef unspecified_type Point_3;
 
-  /// The pruning rule set tag, one of `CGAL::Surface_mesh_vtp_geodesics_3::Vtp_pruning`
-  /// (VTP, the default), `Exhaustive_pruning` (VTP-Exhaustive), `Without_rule_1_pruning`
-  /// and `Without_rules_2_3_pruning` (the ablations of the paper's Fig. 12). A tag has
-  /// `static constexpr bool` members `rule_1`, `rules_2_3` and `exhaustive`.
+  /// The pruning rule set tag, one of (in `CGAL::Surface_mesh_vtp_geodesics_3`)
+  /// - `Vtp_pruning`: VTP, the default;
+  /// - `Chen_han_pruning`: VTP-CH, one angle one split and checking with vertices (ICH's rules);
+  /// - `Mmp_trimming`: VTP-MMP, MMP's window trimming alone;
+  /// - `Vtp_trimming`: VTP-Trimming, Rule 1, checking with vertices and window trimming;
+  /// - `Exhaustive_pruning`: VTP-Exhaustive, the pairwise checks on every pair;
+  /// - `Without_rule_1_pruning` and `Without_rules_2_3_pruning`: the ablations of the paper's Fig. 12.
+  ///
+  /// Each derives from `Vtp_pruning` and has the `static constexpr bool` switches
+  /// `rule_1`, `rules_2_3`, `exhaustive`, `checking_with_vertices`, `one_angle_one_split`
+  /// and `edge_trimming`, and a `static const char* name()`. The class checks at compile
+  /// time that `rule_1` is a `const bool`. Every rule set gives the same distances; they
+  /// differ in windows propagated, memory and time (see the manual, "Choosing a Rule Set
+  /// and a Kernel").
   typedef unspecified_type Pruning_rules;
 
-  /// The secondary merger tag: `CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge` (VTP)
-  /// or `Order_preserving_merge` (OPVTP), with a `static constexpr bool order_preserving`.
+  /// The secondary merger tag: `CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge` (VTP,
+  /// the default) or `Order_preserving_merge` (OPVTP), with a `static constexpr bool
+  /// order_preserving` and a `static const char* name()`.
   typedef unspecified_type Secondary_merge;
 
   /// The wavefront management tag: `CGAL::Surface_mesh_vtp_geodesics_3::Vertex_sorted_management`
-  /// (VTP) or `Face_sorted_management` (FTP), with a `static constexpr bool face_sorted`.
+  /// (VTP, the default) or `Face_sorted_management` (FTP), with a `static constexpr bool
+  /// face_sorted` and a `static const char* name()`.
   typedef unspecified_type Wavefront_management;
 
   /// The planar layout of a triangle \f$ ABC \f$ in the frame of its edge \f$ AB \f$:
@@ -84,7 +103,10 @@ public:
   /// where it returns true, so a model may answer false wherever it is unsure (a filtered
   /// predicate's safe branch): that prunes less and costs time, never correctness. It must answer
   /// true for clear wins, which also stop windows from going round a closed surface.
-  /// The default model compares with the margin `relative_distance_tolerance()`.
+  /// The default model compares with the margin `relative_distance_tolerance()`; the filtered
+  /// model uses `CGAL::Surface_mesh_vtp_geodesics_3::Interval_path_length_comparison<FT>`,
+  /// which decides in interval arithmetic and answers false where the interval comparison is
+  /// uncertain.
   typedef unspecified_type Path_length_comparison;
 
   /// Kernel functor constructing the points of locations, paths and isolines
@@ -104,9 +126,11 @@ public:
   /// Default model: `1e-12`.
   double relative_window_length_tolerance() const;
 
-  /// Every pruning comparison `a < b` is evaluated as `a < b * (1 - relative_distance_tolerance())`.
-  /// A near-tie therefore never discards a window.
-  /// Default model: `1e-11`.
+  /// Every pruning comparison `a < b` of the default model's `Path_length_comparison` is
+  /// evaluated as `a < b * (1 - relative_distance_tolerance())`.
+  /// A near-tie therefore never discards a window. The filtered model widens each length by
+  /// half of it. Default model: `1e-11` for `double`, scaled by the machine epsilon of `FT`
+  /// over that of `double` (as is `relative_window_length_tolerance()`).
   double relative_distance_tolerance() const;
 
   /// The relative angle excess above \f$ 2\pi \f$ beyond which an interior vertex is

@@ -50,7 +50,7 @@ namespace CGAL {
 
   Exact geodesic distances on a triangle mesh from a set of sources -- vertices,
   points on edges, points inside faces -- computed by vertex-oriented triangle
-  propagation (VTP, Qin, Han, Yu, Yu and Zhang, SIGGRAPH 2016).
+  propagation (VTP, Qin, Han, Yu, Yu and Zhang, SIGGRAPH 2016 \cgalCite{qhyyz-fedgc-16}).
 
   Usage: add sources, call `propagate()`, then query: distances at vertices
   and at any surface point, the nearest source, shortest paths and isolines.
@@ -124,8 +124,21 @@ public:
     : Surface_mesh_vtp_geodesic(tm, get(vertex_point, tm), traits)
   {}
 
-  /// Prepares the propagation on `tm`; the named parameters `vertex_point_map`
-  /// and `geom_traits` are taken from `np`.
+  /// Prepares the propagation on `tm`.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+  ///     \cgalParamType{`Vertex_point_map`: a model of `ReadablePropertyMap` with
+  ///                    `vertex_descriptor` as key type and `Point_3` as value type}
+  ///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{geom_traits}
+  ///     \cgalParamDescription{an instance of the traits class, held by value}
+  ///     \cgalParamType{`Geom_traits`, a model of `SurfaceMeshVtpGeodesicTraits_3`}
+  ///     \cgalParamDefault{a default-constructed `Geom_traits`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   Surface_mesh_vtp_geodesic(const TriangleMesh& tm, const CGAL_NP_CLASS& np)
     : Surface_mesh_vtp_geodesic(tm,
@@ -216,14 +229,35 @@ public:
   /// Computes the distances from the current sources.  The storage of an
   /// earlier call is reused, so repeated calls do not grow memory.
   ///
-  /// Named parameters, from `Surface_mesh_vtp_geodesics_3::parameters`:
-  /// - `maximum_distance(d)` stops the wavefront at radius `d`: vertices and
-  ///   points farther than `d` get `+infinity`, the others their exact distance;
-  /// - `stop_vertices(range)` stops as soon as the distances of the vertices of
-  ///   `range` are final; distances that are not final yet get `+infinity`, so
-  ///   every finite distance is exact;
-  /// - `record_windows(false)` keeps only vertex distances (no surface-point
-  ///   queries, paths or isolines afterwards), which saves memory.
+  /// The named parameters are the package's own, from
+  /// `Surface_mesh_vtp_geodesics_3::parameters`; they chain in any order, e.g.
+  /// `Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(r).record_windows(false)`.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{maximum_distance}
+  ///     \cgalParamDescription{stops the wavefront at geodesic radius `d` from the sources: vertices
+  ///                           and points farther than `d` get `+infinity`, the others the distance
+  ///                           a full propagation gives; windows beyond `d` are dropped, so the
+  ///                           propagation ends early}
+  ///     \cgalParamType{`FT` (or a type convertible to it)}
+  ///     \cgalParamDefault{`+infinity`: no bound}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{stop_vertices}
+  ///     \cgalParamDescription{stops as soon as the distances of the vertices of the range are final;
+  ///                           distances that are not final yet get `+infinity`, so every finite
+  ///                           distance is the one a full propagation gives}
+  ///     \cgalParamType{a range of `vertex_descriptor` (an array is held by reference)}
+  ///     \cgalParamDefault{empty: propagate over the whole mesh}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{record_windows}
+  ///     \cgalParamDescription{whether the windows that cross faces are kept for the queries at surface
+  ///                           points, the shortest paths and the isolines; `false` keeps only the vertex
+  ///                           distances, which saves memory and some time, and those queries then throw
+  ///                           `std::logic_error`}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`true`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {

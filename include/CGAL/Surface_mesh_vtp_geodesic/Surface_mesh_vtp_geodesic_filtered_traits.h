@@ -38,6 +38,9 @@ public:
   typedef Surface_mesh_vtp_geodesics_3::Interval_path_length_comparison<FT> Path_length_comparison;
 
   /// \param uncertain if not null, counts the uncertain decisions of every propagation
+  /// \param construction_error the relative error bound of a computed path length (see
+  ///        `Surface_mesh_vtp_geodesics_3::Interval_path_length_comparison`); a wider one prunes
+  ///        less, never wrongly
   explicit Surface_mesh_vtp_geodesic_filtered_traits(std::size_t* uncertain = nullptr,
                                                      double construction_error = relative_construction_error())
     : m_uncertain(uncertain), m_construction_error(construction_error)

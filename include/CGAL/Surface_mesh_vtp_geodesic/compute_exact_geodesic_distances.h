@@ -24,11 +24,41 @@ namespace Surface_mesh_vtp_geodesics_3 {
   Writes into `vdm` the exact geodesic distance from every vertex of `tm` to
   the nearest vertex of `sources` (`+infinity` where none is reachable).
 
-  \param tm a triangle mesh
+  \param tm a triangle mesh: a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \param vdm a writable vertex property map with a floating-point value type
   \param sources a vertex, or a range of vertices
-  \param np optional `vertex_point_map`, `geom_traits` and, first in the chain,
-            `Surface_mesh_vtp_geodesics_3::parameters::maximum_distance`
+  \param np an optional sequence of named parameters among the ones listed below; the
+            package's own (`maximum_distance`, `stop_vertices`) come first in a chain with
+            \cgal's (`vertex_point_map`, `geom_traits`)
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `tm`}
+      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                     as key type and `%Point_3` as value type}
+      \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{an instance of a kernel, which the function wraps in
+                            `Surface_mesh_vtp_geodesic_traits` (not a traits class)}
+      \cgalParamType{a model of `Kernel` whose `FT` is a floating-point type}
+      \cgalParamDefault{the kernel of the points of the vertex point map}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_distance}
+      \cgalParamDescription{vertices farther than this from every source get `+infinity`
+                            (see `Surface_mesh_vtp_geodesic::propagate()`)}
+      \cgalParamType{the kernel's `FT`}
+      \cgalParamDefault{`+infinity`: no bound}
+    \cgalParamNEnd
+    \cgalParamNBegin{stop_vertices}
+      \cgalParamDescription{stop once the distances of these vertices are final; vertices whose
+                            distance is not final then get `+infinity`}
+      \cgalParamType{a range of `boost::graph_traits<TriangleMesh>::%vertex_descriptor`}
+      \cgalParamDefault{empty: every vertex}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  Only vertex distances are computed (the windows are not recorded).
 */
 template <class TriangleMesh, class VertexDistanceMap, class SourceRange,
           class CGAL_NP_TEMPLATE_PARAMETERS>

@@ -98,7 +98,7 @@ struct Chen_han_pruning : Vtp_pruning
 /*!
   \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
   VTP-MMP (Qin et al. 2016, Section 6.2): the vertex-sorted engine with the
-  rule of the MMP algorithm (Surazhsky et al. 2005, Section 3.3) instead of
+  rule of the MMP algorithm (Surazhsky et al. 2005, Section 3.3 \cgalCite{sskgh-feagm-05}) instead of
   Rules 1-3 and checking with vertices: every edge keeps the windows that
   reached it, and a new window and an overlapping one are trimmed where their
   distances tie, a root of MMP's quadratic.  More memory, as in MMP.
