@@ -13,6 +13,7 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
+#include <iostream>
 #include <stdexcept>
 
 using namespace vtp_test;
@@ -336,6 +337,39 @@ TEST(Metamorphic, midpoint_subdivision_keeps_old_vertex_distances)
       df.resize(d.size());   // the old vertices come first
       EXPECT_TRUE(distances_match(df, d, tol, "coarse mesh"));
     }
+  }
+}
+
+// d(a, b) = d(b, a): the two propagations reach the same shortest path from
+// opposite ends, through different windows, unfoldings and pruning
+// decisions, so a wrong pruning on either side shows as an asymmetry (of the
+// order of an edge's length or of the error it causes, far above 1e-14).
+// Each run computes the path's length to a few units of rounding (the
+// comparison with SMSP measures about 1e-15 of the diagonal): 1e-14 of the
+// distance leaves room for that on both sides and for unfoldings many faces
+// deep, and no more.
+TEST(Metamorphic, distances_are_symmetric)
+{
+  const double symmetry_tol = 1e-14;   // relative to d(a, b)
+  // A closed mesh with saddles, one with boundaries, a symmetric one (exact ties).
+  for(const std::string name : {"elephant.off", "elephant-with-holes.off", "geosphere.off"}) {
+    SCOPED_TRACE(name);
+    std::shared_ptr<const Mesh> m = cgal_mesh(name);
+    ASSERT_TRUE(m);
+    const std::vector<vertex_descriptor> picked = pseudo_random_vertices(*m, 5, Mesh::null_vertex(), 2016);
+    ASSERT_EQ(picked.size(), 5u);
+    std::vector<std::vector<double> > from;   // from[i][v]: distance from picked[i] to v
+    for(vertex_descriptor s : picked) from.push_back(vtp_distances(*m, s));
+    double largest_asymmetry = 0;
+    for(std::size_t i = 0; i < picked.size(); ++i)
+      for(std::size_t j = i + 1; j < picked.size(); ++j) {
+        const double ab = from[i][std::size_t(picked[j])], ba = from[j][std::size_t(picked[i])];
+        ASSERT_TRUE(std::isfinite(ab) && ab > 0) << "vertices " << picked[i] << " and " << picked[j];
+        EXPECT_NEAR(ab, ba, symmetry_tol * ab) << "d(" << picked[i] << ", " << picked[j] << ") = " << ab
+                                               << ", d(" << picked[j] << ", " << picked[i] << ") = " << ba;
+        largest_asymmetry = (std::max)(largest_asymmetry, std::abs(ab - ba) / ab);
+      }
+    std::cout << name << ": largest |d(a, b) - d(b, a)| / d(a, b) over 10 pairs: " << largest_asymmetry << "\n";
   }
 }
 
