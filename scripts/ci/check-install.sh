@@ -81,9 +81,10 @@ if(NOT "${CMAKE_BUILD_TYPE}" STREQUAL "${PARENT_BUILD_TYPE}")
 endif()
 add_subdirectory("${SMVG_SOURCE_DIR}/test/Surface_mesh_vtp_geodesic/consumer" consumer)
 CMAKE
-# No build type given: the subproject must not choose one.
+# No build type given: the subproject must not choose one (CGAL's notice
+# about the empty build type is expected, and silenced).
 cmake -S "$WORK/parent" -B "$WORK/parent/build" -DSMVG_SOURCE_DIR="$SRC" -DPARENT_BUILD_TYPE= \
-  "${LAUNCHER[@]}" >/dev/null
+  -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE "${LAUNCHER[@]}" >/dev/null
 cmake --build "$WORK/parent/build" -j"$JOBS" >/dev/null
 "$WORK/parent/build/consumer/smvg_consumer"
 
