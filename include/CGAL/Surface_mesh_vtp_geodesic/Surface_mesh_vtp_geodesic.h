@@ -99,6 +99,7 @@ public:
     /// the point; for a vertex, its location in one of its faces
     /// (`null_face()` for an isolated vertex)
     Face_location location;
+    /// `true` if the source is a vertex
     bool is_vertex() const { return vertex != Graph_traits::null_vertex(); }
   };
   /// @}
@@ -147,6 +148,7 @@ public:
         parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, internal_np::geom_traits)))
   {}
 
+  /// Prepares the propagation on `tm` with the vertex point map `vpm` and the traits `traits`.
   Surface_mesh_vtp_geodesic(const TriangleMesh& tm, Vertex_point_map vpm, const Geom_traits& traits)
     : m_tm(tm), m_vpm(vpm), m_traits(traits),
       m_vertex_index(get(Vertex_index_tag(), tm)),
@@ -212,6 +214,7 @@ public:
   /// Removes the source at `location`; returns `false` if there is none.
   bool remove_source(const Face_location& location) { return remove(point_source(location)); }
 
+  /// Removes every source.
   void clear_sources()
   {
     m_request.sources.clear();
@@ -360,6 +363,8 @@ public:
     trace(p.face, p.barycentric, visitor);
   }
 
+  /// Reports the shortest path from the vertex `v` to its nearest source to
+  /// `visitor`, as the overload taking a location does.
   template <class Visitor>
   void shortest_path_sequence_to_source_points(vertex_descriptor v, Visitor& visitor) const
   {
@@ -380,6 +385,8 @@ public:
     });
   }
 
+  /// Writes the points of the shortest path from the vertex `v` to its
+  /// nearest source to `out`: the point of `v` first, the source last.
   template <class OutputIterator>
   OutputIterator shortest_path_points_to_source_points(vertex_descriptor v, OutputIterator out) const
   {
@@ -462,6 +469,7 @@ public:
   }
   /// @}
 
+  /// The traits object, held by value.
   const Geom_traits& geom_traits() const { return m_traits; }
 
 private:
