@@ -718,3 +718,28 @@ TEST(Bounded_propagation, free_function_forwards_maximum_distance)
     else EXPECT_TRUE(std::isinf(vdm[v])) << "vertex " << std::size_t(v);
   }
 }
+
+TEST(Bounded_propagation, free_function_forwards_stop_vertices)
+{
+  std::shared_ptr<const Mesh> m = cgal_mesh("elephant.off");
+  ASSERT_TRUE(m);
+  const std::vector<double> d = vtp_distances(*m, vd(0));
+  std::vector<double> sorted = d;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  std::size_t target = 0;
+  while(d[target] != median) ++target;
+  Mesh copy(*m);
+  Mesh::Property_map<vertex_descriptor, double> vdm =
+    copy.add_property_map<vertex_descriptor, double>("v:test_targeted", -1).first;
+  const std::vector<vertex_descriptor> targets(1, vd(target));
+  CGAL::Surface_mesh_vtp_geodesics_3::compute_exact_geodesic_distances(
+    copy, vdm, vd(0), CGAL::Surface_mesh_vtp_geodesics_3::parameters::stop_vertices(targets));
+  EXPECT_EQ(vdm[vd(target)], d[target]);
+  std::size_t unknown = 0;
+  for(vertex_descriptor v : vertices(copy)) {
+    if(std::isinf(vdm[v])) ++unknown;
+    else EXPECT_EQ(vdm[v], d[std::size_t(v)]) << "vertex " << std::size_t(v);
+  }
+  EXPECT_GT(unknown, 0u) << "the propagation did not stop at the target";
+}
