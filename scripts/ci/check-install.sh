@@ -42,8 +42,9 @@ done
 if grep -rqiE 'eigen|gtest' "$WORK/prefix/share/cmake"; then fail "the package configuration mentions Eigen or GoogleTest"; fi
 
 step "2. consumer with find_package(Surface_mesh_vtp_geodesic) from the prefix"
-cmake -S "$SRC/test/Surface_mesh_vtp_geodesic/consumer" -B "$WORK/consumer" -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$WORK/prefix" "${LAUNCHER[@]}" >/dev/null
+# Makefiles, whatever CMAKE_GENERATOR says: flags.make shows the include path.
+cmake -G "Unix Makefiles" -S "$SRC/test/Surface_mesh_vtp_geodesic/consumer" -B "$WORK/consumer" \
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$WORK/prefix" "${LAUNCHER[@]}" >/dev/null
 flags="$WORK/consumer/CMakeFiles/smvg_consumer.dir/flags.make"
 grep -q -- "$WORK/prefix/include" "$flags" || fail "the consumer does not use the installed headers"
 if grep -q -- "$SRC/include" "$flags"; then fail "the consumer uses the source tree's headers"; fi
