@@ -36,6 +36,7 @@
 #include <array>
 #include <chrono>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -50,7 +51,7 @@ namespace CGAL {
 
   Exact geodesic distances on a triangle mesh from a set of sources -- vertices,
   points on edges, points inside faces -- computed by vertex-oriented triangle
-  propagation (VTP, Qin, Han, Yu, Yu and Zhang, SIGGRAPH 2016).
+  propagation (VTP, Qin, Han, Yu, Yu and Zhang, SIGGRAPH 2016 \cgalCite{qhyyz-fedgc-16}).
 
   Usage: add sources, call `propagate()`, then query: distances at vertices
   and at any surface point, the nearest source, shortest paths and isolines.
@@ -99,6 +100,7 @@ public:
     /// the point; for a vertex, its location in one of its faces
     /// (`null_face()` for an isolated vertex)
     Face_location location;
+    /// `true` if the source is a vertex
     bool is_vertex() const { return vertex != Graph_traits::null_vertex(); }
   };
   /// @}
@@ -127,8 +129,9 @@ public:
   /// Prepares the propagation on `tm`, with the named parameters of `np`:
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{vertex_point_map}
-  ///     \cgalParamDescription{the points of the vertices}
-  ///     \cgalParamType{a model of `ReadablePropertyMap` with key type `vertex_descriptor` and value type `Point_3`}
+  ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+  ///     \cgalParamType{`Vertex_point_map`: a model of `ReadablePropertyMap` with
+  ///                    `vertex_descriptor` as key type and `Point_3` as value type}
   ///     \cgalParamDefault{`get_const_property_map(CGAL::vertex_point, tm)`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{vertex_index_map}
@@ -142,9 +145,9 @@ public:
   ///       must have equal points: otherwise the constructor throws `std::invalid_argument`.}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{geom_traits}
-  ///     \cgalParamDescription{the traits}
-  ///     \cgalParamType{`Geom_traits`}
-  ///     \cgalParamDefault{`Geom_traits()`}
+  ///     \cgalParamDescription{an instance of the traits class, held by value}
+  ///     \cgalParamType{`Geom_traits`, a model of `SurfaceMeshVtpGeodesicTraits_3`}
+  ///     \cgalParamDefault{a default-constructed `Geom_traits`}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
@@ -159,6 +162,7 @@ public:
     build(parameters::get_parameter(np, internal_np::vertex_index));
   }
 
+  /// Prepares the propagation on `tm` with the vertex point map `vpm` and the traits `traits`.
   Surface_mesh_vtp_geodesic(const TriangleMesh& tm, Vertex_point_map vpm, const Geom_traits& traits)
     : m_tm(tm), m_vpm(vpm), m_traits(traits),
       m_vertex_index(tm, vertices(tm)),
@@ -211,6 +215,7 @@ public:
   /// Removes the source at `location`; returns `false` if there is none.
   bool remove_source(const Face_location& location) { return remove(point_source(location)); }
 
+  /// Removes every source.
   void clear_sources()
   {
     m_request.sources.clear();
@@ -228,14 +233,35 @@ public:
   /// Computes the distances from the current sources.  The storage of an
   /// earlier call is reused, so repeated calls do not grow memory.
   ///
-  /// Named parameters, from `Surface_mesh_vtp_geodesics_3::parameters`:
-  /// - `maximum_distance(d)` stops the wavefront at radius `d`: vertices and
-  ///   points farther than `d` get `+infinity`, the others their exact distance;
-  /// - `stop_vertices(range)` stops as soon as the distances of the vertices of
-  ///   `range` are final; distances that are not final yet get `+infinity`, so
-  ///   every finite distance is exact;
-  /// - `record_windows(false)` keeps only vertex distances (no surface-point
-  ///   queries, paths or isolines afterwards), which saves memory.
+  /// The named parameters are the package's own, from
+  /// `Surface_mesh_vtp_geodesics_3::parameters`; they chain in any order, e.g.
+  /// `Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(r).record_windows(false)`.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{maximum_distance}
+  ///     \cgalParamDescription{stops the wavefront at geodesic radius `d` from the sources: vertices
+  ///                           and points farther than `d` get `+infinity`, the others the distance
+  ///                           a full propagation gives; windows beyond `d` are dropped, so the
+  ///                           propagation ends early}
+  ///     \cgalParamType{`FT` (or a type convertible to it)}
+  ///     \cgalParamDefault{`+infinity`: no bound}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{stop_vertices}
+  ///     \cgalParamDescription{stops as soon as the distances of the vertices of the range are final;
+  ///                           distances that are not final yet get `+infinity`, so every finite
+  ///                           distance is the one a full propagation gives}
+  ///     \cgalParamType{a range of `vertex_descriptor` (an array is held by reference)}
+  ///     \cgalParamDefault{empty: propagate over the whole mesh}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{record_windows}
+  ///     \cgalParamDescription{whether the windows that cross faces are kept for the queries at surface
+  ///                           points, the shortest paths and the isolines; `false` keeps only the vertex
+  ///                           distances, which saves memory and some time, and those queries then throw
+  ///                           `std::logic_error`}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`true`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {
@@ -338,6 +364,8 @@ public:
     trace(p.face, p.barycentric, visitor);
   }
 
+  /// Reports the shortest path from the vertex `v` to its nearest source to
+  /// `visitor`, as the overload taking a location does.
   template <class Visitor>
   void shortest_path_sequence_to_source_points(vertex_descriptor v, Visitor& visitor) const
   {
@@ -358,6 +386,8 @@ public:
     });
   }
 
+  /// Writes the points of the shortest path from the vertex `v` to its
+  /// nearest source to `out`: the point of `v` first, the source last.
   template <class OutputIterator>
   OutputIterator shortest_path_points_to_source_points(vertex_descriptor v, OutputIterator out) const
   {
@@ -372,9 +402,16 @@ public:
   /// Every point lies on the exact level set; each face is split into
   /// `subdivisions` x `subdivisions` parts to follow the curves.  Levels at
   /// or beyond the bound of a bounded or targeted propagation give nothing.
+  /// \tparam OutputIterator an output iterator accepting `std::vector<Point_3>`;
+  ///         for a back, front or plain insert iterator or a pointer, a value type
+  ///         that does not accept it is refused at compile time (`static_assert`).
   template <class OutputIterator>
   OutputIterator isolines(const FT& level, OutputIterator out, std::size_t subdivisions = 4) const
   {
+    static_assert(Output_accepts<OutputIterator, std::vector<Point_3> >::value,
+                  "Surface_mesh_vtp_geodesic::isolines(level, out) writes each polyline as std::vector<Point_3>: "
+                  "out must accept it (isolines(levels, out), with a range of levels, writes "
+                  "std::pair<FT, std::vector<Point_3> >)");
     const FT one[] = { level };
     std::vector<std::pair<FT, std::vector<Point_3> > > lines;
     isolines(one, std::back_inserter(lines), subdivisions);
@@ -385,10 +422,18 @@ public:
   /// The isolines of every level of `levels`, written to `out` as
   /// `std::pair<FT, std::vector<Point_3> >` (level, polyline), in the order
   /// of `levels`; faster than one call per level.
+  /// \tparam OutputIterator an output iterator accepting `std::pair<FT, std::vector<Point_3> >`;
+  ///         for a back, front or plain insert iterator or a pointer, a value type
+  ///         that does not accept it (such as `std::vector<Point_3>`, what the
+  ///         one-level overload writes) is refused at compile time (`static_assert`).
   template <class LevelRange, class OutputIterator>
   OutputIterator isolines(const LevelRange& levels, OutputIterator out, std::size_t subdivisions = 4,
                           typename std::enable_if<boost::has_range_const_iterator<LevelRange>::value>::type* = nullptr) const
   {
+    static_assert(Output_accepts<OutputIterator, std::pair<FT, std::vector<Point_3> > >::value,
+                  "Surface_mesh_vtp_geodesic::isolines(levels, out) writes std::pair<FT, std::vector<Point_3> > "
+                  "(level, polyline): out must accept it (isolines(level, out), with one level, writes "
+                  "std::vector<Point_3>)");
     const Field& f = field();
     std::vector<FT> kept;
     for(const FT& l : levels) if(l >= FT(0) && l < m_result.exact_bound) kept.push_back(l);
@@ -425,6 +470,7 @@ public:
   }
   /// @}
 
+  /// The traits object, held by value.
   const Geom_traits& geom_traits() const { return m_traits; }
 
 private:
@@ -434,6 +480,24 @@ private:
   typedef Surface_mesh_vtp_geodesics_3::internal::Path_event<FT> Path_event;
   typedef Surface_mesh_vtp_geodesics_3::internal::Descriptor_indices<TriangleMesh, vertex_descriptor> Vertex_indices;
   typedef Surface_mesh_vtp_geodesics_3::internal::Descriptor_indices<TriangleMesh, face_descriptor> Face_indices;
+
+  // Whether an output iterator accepts a `Written`, where its type tells:
+  // the container's value type for insert iterators, the pointee for a
+  // pointer.  Other iterators (streams, function output iterators) are let
+  // through: the assignment itself will say.
+  template <class OutputIterator, class Written>
+  struct Output_accepts : std::true_type {};
+  template <class Container, class Written>
+  struct Output_accepts<std::back_insert_iterator<Container>, Written>
+    : std::is_convertible<Written, typename Container::value_type> {};
+  template <class Container, class Written>
+  struct Output_accepts<std::front_insert_iterator<Container>, Written>
+    : std::is_convertible<Written, typename Container::value_type> {};
+  template <class Container, class Written>
+  struct Output_accepts<std::insert_iterator<Container>, Written>
+    : std::is_convertible<Written, typename Container::value_type> {};
+  template <class T, class Written>
+  struct Output_accepts<T*, Written> : std::is_assignable<T&, Written> {};
 
   static double seconds_since(std::chrono::steady_clock::time_point start)
   {
