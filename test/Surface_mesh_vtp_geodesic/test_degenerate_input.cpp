@@ -363,4 +363,90 @@ TEST(Zero_area_faces, slivers_do_not_change_the_distances_of_a_real_mesh)
   EXPECT_TRUE(distances_match(std::vector<double>(after.begin(), after.begin() + n), before, tol, "from the edge point"));
 }
 
+// ---------------------------------------------------------------------------
+// Scale: the whole range of double
+
+Mesh scaled_copy(const Mesh& m, double factor)
+{
+  Mesh s = m;
+  for(vertex_descriptor v : vertices(s)) s.point(v) = Point_3(factor * m.point(v).x(), factor * m.point(v).y(), factor * m.point(v).z());
+  return s;
+}
+
+struct Field_sample
+{
+  std::vector<double> vertex;   // distances at every vertex
+  std::vector<double> point;    // at points of a few faces
+  double path_length = 0;       // of the path from one of those points
+  double bounded_max = 0;       // largest finite distance within maximum_distance
+};
+
+// `factor`: the scale of m, divided out of the path's points before they
+// are measured (squares of tiny or huge coordinates under- or overflow).
+Field_sample sample(const Mesh& m, double factor)
+{
+  Geodesic g(m);
+  g.add_source(vertex_descriptor(0));
+  g.add_source(Face_location(Mesh::Face_index(100), {{0.2, 0.3, 0.5}}));
+  g.propagate();
+  Field_sample r;
+  for(vertex_descriptor v : vertices(m)) r.vertex.push_back(g.distance(v));
+  for(int f = 0; f < 5000; f += 997) r.point.push_back(g.distance(Face_location(Mesh::Face_index(f), {{0.6, 0.3, 0.1}})));
+  std::vector<Point_3> path;
+  g.shortest_path_points_to_source_points(Face_location(Mesh::Face_index(2000), {{0.6, 0.3, 0.1}}), std::back_inserter(path));
+  for(Point_3& p : path) p = Point_3(p.x() / factor, p.y() / factor, p.z() / factor);
+  for(std::size_t i = 1; i < path.size(); ++i) r.path_length += euclid(path[i - 1], path[i]);
+  g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(0.3 * factor));
+  for(vertex_descriptor v : vertices(m))
+    if(std::isfinite(g.distance(v))) r.bounded_max = std::max(r.bounded_max, g.distance(v));
+  return r;
+}
+
+TEST(Scale, power_of_two_scales_give_bit_identical_distances)
+{
+  const std::shared_ptr<const Mesh> m = cached_cgal_mesh("elephant.off");
+  ASSERT_TRUE(m);
+  const Field_sample unit = sample(*m, 1);
+  // From the smallest scale whose coordinates are still normal numbers to the largest whose
+  // distances are still finite.
+  for(int e : {-1000, -600, -40, 7, 300, 1020}) {
+    const double f = std::ldexp(1., e);
+    const Field_sample s = sample(scaled_copy(*m, f), f);
+    for(std::size_t i = 0; i < unit.vertex.size(); ++i)
+      ASSERT_EQ(s.vertex[i], unit.vertex[i] * f) << "2^" << e << ", vertex " << i;
+    for(std::size_t i = 0; i < unit.point.size(); ++i) EXPECT_EQ(s.point[i], unit.point[i] * f) << "2^" << e;
+    EXPECT_EQ(s.path_length, unit.path_length) << "2^" << e;
+    EXPECT_EQ(s.bounded_max, unit.bounded_max * f) << "2^" << e;
+  }
+}
+
+TEST(Scale, any_scale_gives_the_scaled_distances)
+{
+  const std::shared_ptr<const Mesh> m = cached_cgal_mesh("elephant.off");
+  ASSERT_TRUE(m);
+  const Field_sample unit = sample(*m, 1);
+  // The scaled coordinates are rounded: the distances agree to rounding.
+  for(double f : {1e-300, 1e-150, 1e-20, 3.0, 1e80, 1e150, 1e300}) {
+    const Field_sample s = sample(scaled_copy(*m, f), f);
+    double worst = 0;
+    for(std::size_t i = 0; i < unit.vertex.size(); ++i) {
+      ASSERT_TRUE(std::isfinite(s.vertex[i])) << f << ", vertex " << i;
+      worst = std::max(worst, std::abs(s.vertex[i] / f - unit.vertex[i]));
+    }
+    EXPECT_LT(worst, 1e-14) << "scale " << f;
+    for(std::size_t i = 0; i < unit.point.size(); ++i) EXPECT_NEAR(s.point[i] / f, unit.point[i], 1e-14) << f;
+    EXPECT_NEAR(s.path_length, unit.path_length, 1e-14) << f;
+    EXPECT_NEAR(s.bounded_max / f, unit.bounded_max, 1e-14) << f;
+  }
+}
+
+TEST(Scale, non_finite_coordinates_are_refused)
+{
+  Soup s = flat_square(2);
+  s.points[4] = Point_3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_THROW(Geodesic g(s.mesh()), std::invalid_argument);
+  s.points[4] = Point_3(0, inf, 0);
+  EXPECT_THROW(Geodesic g(s.mesh()), std::invalid_argument);
+}
+
 } // namespace

@@ -80,8 +80,11 @@ public:
 /// @{
 
   /// Function object type that provides
-  /// `Triangle_layout_2 operator()(const Point_3& a, const Point_3& b, const Point_3& c) const`,
-  /// which returns the layout of the triangle `abc` in the frame of the edge `ab`.
+  /// `Triangle_layout_2 operator()(const Point_3& a, const Point_3& b, const Point_3& c, const FT& scale) const`,
+  /// which returns the layout of the triangle `abc` in the frame of the edge `ab`, scaled by
+  /// `scale`. The package passes a power of two that brings the largest edge vector component
+  /// of the mesh into [1/2, 1), so the products of coordinates neither overflow nor underflow;
+  /// the model must scale the points (or the edge vectors) before multiplying coordinates.
   /// If `a` and `b` coincide, the returned `length` is `0`, `apex_x` is `0` and
   /// `apex_y` is the distance from `a` to `c`.
   ///
@@ -90,6 +93,8 @@ public:
   /// vectors, which stays accurate for needle triangles. It uses the following
   /// kernel functors:
   /// - `Kernel::Construct_vector_3`
+  /// - `Kernel::Construct_scaled_vector_3`
+  /// - `Kernel::Construct_difference_of_vectors_3`
   /// - `Kernel::Compute_scalar_product_3`
   /// - `Kernel::Construct_cross_product_vector_3`
   /// - `Kernel::Compute_squared_length_3`

@@ -266,8 +266,8 @@ public:
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {
     namespace vtp_np = Surface_mesh_vtp_geodesics_3::internal_np;
-    m_request.maximum_distance = parameters::choose_parameter(
-      parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>());
+    m_request.maximum_distance = internal_length(parameters::choose_parameter(
+      parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()));
     m_request.record_windows = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::record_windows), true);
     m_request.stop_vertices.clear();
     add_stop_vertices(parameters::get_parameter(np, vtp_np::stop_vertices));
@@ -297,15 +297,15 @@ public:
   FT distance(vertex_descriptor v) const
   {
     check_up_to_date();
-    return m_result.distance[index(v)];
+    return user_length(m_result.distance[index(v)]);
   }
 
   /// The geodesic distance from the point `location` to the nearest source.
   FT distance(const Face_location& location) const
   {
     const Point_source p = query_point(location);
-    if(p.is_vertex()) return m_result.distance[p.vertex];
-    return field().distance(p.face, p.barycentric);
+    if(p.is_vertex()) return user_length(m_result.distance[p.vertex]);
+    return user_length(field().distance(p.face, p.barycentric));
   }
 
   /// The position in `sources()` of the source nearest to `v` (a geodesic
@@ -335,7 +335,7 @@ public:
   {
     check_up_to_date();
     typedef typename boost::property_traits<VertexDistanceMap>::value_type Value;
-    for(vertex_descriptor v : vertices(m_tm)) put(vdm, v, Value(m_result.distance[index(v)]));
+    for(vertex_descriptor v : vertices(m_tm)) put(vdm, v, Value(user_length(m_result.distance[index(v)])));
   }
 
   /// Writes the nearest-source label of every vertex (see `nearest_source()`)
@@ -435,10 +435,11 @@ public:
                   "(level, polyline): out must accept it (isolines(level, out), with one level, writes "
                   "std::vector<Point_3>)");
     const Field& f = field();
-    std::vector<FT> kept;
-    for(const FT& l : levels) if(l >= FT(0) && l < m_result.exact_bound) kept.push_back(l);
+    std::vector<FT> kept, internal_levels;
+    for(const FT& l : levels)
+      if(l >= FT(0) && internal_length(l) < m_result.exact_bound) { kept.push_back(l); internal_levels.push_back(internal_length(l)); }
     Surface_mesh_vtp_geodesics_3::internal::Isoline_extraction<FT> extraction(f, static_cast<int>(subdivisions));
-    const auto polylines = extraction.run(kept);
+    const auto polylines = extraction.run(internal_levels);
     for(std::size_t l = 0; l < kept.size(); ++l)
       for(const auto& line : polylines[l]) {
         std::vector<Point_3> points;
@@ -544,6 +545,10 @@ private:
   }
 
   // A descriptor of another mesh (or removed) is refused where it can be told.
+  // The propagation works on the mesh normalized by a power of two (see Compact_triangle_mesh).
+  FT internal_length(const FT& d) const { return d * m_mesh.length_scale; }
+  FT user_length(const FT& d) const { return d * m_mesh.length_unit; }
+
   internal_index index(vertex_descriptor v) const
   {
     const internal_index i = m_vertex_index.find(v);

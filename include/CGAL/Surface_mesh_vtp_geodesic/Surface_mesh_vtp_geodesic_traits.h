@@ -28,9 +28,12 @@ struct Triangle_layout_2
   FT apex_y;
 };
 
-/// Lays out a 3D triangle in the frame of its first edge.  Uses the dot and
-/// cross products of the edge vectors, which stay accurate for needle
-/// triangles (the law of cosines does not).
+/// Lays out a 3D triangle in the frame of its first edge, scaled by `scale`
+/// (a power of two, so exactly: the propagation works on a copy of the mesh
+/// normalized to unit size, whose squares neither overflow nor underflow
+/// whatever the scale of the input).  Uses the dot and cross products of the
+/// edge vectors, which stay accurate for needle triangles (the law of
+/// cosines does not).
 template <class K>
 class Compute_triangle_layout_2
 {
@@ -41,14 +44,20 @@ public:
 
   explicit Compute_triangle_layout_2(const K& k = K()) : m_kernel(k) {}
 
-  result_type operator()(const Point_3& a, const Point_3& b, const Point_3& c) const
+  result_type operator()(const Point_3& a, const Point_3& b, const Point_3& c, const FT& scale = FT(1)) const
   {
     typename K::Construct_vector_3 vector = m_kernel.construct_vector_3_object();
+    typename K::Construct_scaled_vector_3 scaled = m_kernel.construct_scaled_vector_3_object();
+    typename K::Construct_difference_of_vectors_3 difference = m_kernel.construct_difference_of_vectors_3_object();
     typename K::Compute_scalar_product_3 dot = m_kernel.compute_scalar_product_3_object();
     typename K::Construct_cross_product_vector_3 cross = m_kernel.construct_cross_product_vector_3_object();
     typename K::Compute_squared_length_3 squared_length = m_kernel.compute_squared_length_3_object();
 
-    const typename K::Vector_3 ab = vector(a, b), ac = vector(a, c);
+    // The points are scaled before they are subtracted: the difference of
+    // two huge coordinates may overflow, their scaled copies do not.
+    const typename K::Vector_3 pa = scaled(vector(ORIGIN, a), scale), pb = scaled(vector(ORIGIN, b), scale),
+                               pc = scaled(vector(ORIGIN, c), scale);
+    const typename K::Vector_3 ab = difference(pb, pa), ac = difference(pc, pa);
     result_type l;
     l.length = CGAL::sqrt(squared_length(ab));
     if(l.length > FT(0)) {

@@ -42,6 +42,15 @@ struct Compact_triangle_mesh
   std::size_t number_of_vertices = 0;
   std::size_t number_of_faces = 0;
 
+  // The mesh is stored scaled by a power of two that brings its largest edge
+  // vector component into [1/2, 1): exact, so distances scale exactly with
+  // the input over the whole range of the number type (and are bit-identical
+  // across power-of-two scales), and no square of a length overflows or
+  // underflows.  Lengths given by the user are multiplied by `length_scale`,
+  // lengths returned to the user by `length_unit`.
+  FT length_scale = FT(1);
+  FT length_unit = FT(1);
+
   // Per halfedge.
   std::vector<Index> origin;     // vertex at the start of the halfedge
   std::vector<Index> opposite_halfedge;   // null_index on the border
@@ -124,6 +133,7 @@ struct Compact_triangle_mesh
       ++f;
     }
 
+    choose_scale(tm, first_halfedge, vpm);
     typename Traits::Compute_triangle_layout_2 layout = traits.compute_triangle_layout_2_object();
     for(Index fi = 0; fi < static_cast<Index>(number_of_faces); ++fi) {
       halfedge_descriptor h = first_halfedge[fi];
@@ -132,7 +142,7 @@ struct Compact_triangle_mesh
         halfedge_descriptor o = opposite(h, tm);
         if(!is_border(o, tm)) opposite_halfedge[ih] = hid.find(o);
         typename Traits::Triangle_layout_2 l =
-          layout(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
+          layout(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)), length_scale);
         length[ih] = l.length;
         apex_x[ih] = l.apex_x;
         apex_y[ih] = l.apex_y;
@@ -152,6 +162,32 @@ struct Compact_triangle_mesh
 
 private:
   void find_vertices_on_edges();
+
+  // The power of two of `length_scale`, from the coordinates of the faces'
+  // corners (in double: only their magnitude matters).
+  template <class TriangleMesh, class Halfedges, class VertexPointMap>
+  void choose_scale(const TriangleMesh& tm, const Halfedges& first_halfedge, VertexPointMap vpm)
+  {
+    double largest = 0;
+    for(const auto& h0 : first_halfedge) {
+      auto h = h0;
+      for(int k = 0; k < 3; ++k, h = next(h, tm)) {
+        const auto& p = get(vpm, source(h, tm));
+        const auto& q = get(vpm, target(h, tm));
+        for(int i = 0; i < 3; ++i) {
+          const double c = CGAL::to_double(p[i]);
+          if(!std::isfinite(c))
+            throw std::invalid_argument("Surface_mesh_vtp_geodesic: a vertex point has a coordinate that is not finite");
+          largest = (std::max)(largest, std::abs(CGAL::to_double(q[i]) / 2 - c / 2));   // halves: no overflow
+        }
+      }
+    }
+    int exponent = 0;
+    if(largest > 0) { std::frexp(largest, &exponent); ++exponent; }   // 2 largest in [2^(e-1), 2^e)
+    exponent = (std::min)((std::max)(exponent, -1020), 1023);            // both factors finite
+    length_scale = FT(std::ldexp(1., -exponent));
+    length_unit = FT(std::ldexp(1., exponent));
+  }
 
   void build_vertex_corners()
   {
