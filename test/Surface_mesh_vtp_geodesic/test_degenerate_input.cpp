@@ -363,6 +363,49 @@ TEST(Zero_area_faces, slivers_do_not_change_the_distances_of_a_real_mesh)
   EXPECT_TRUE(distances_match(std::vector<double>(after.begin(), after.begin() + n), before, tol, "from the edge point"));
 }
 
+// Needles of every height down to rounding, sources at their apexes and at
+// points within a hair of a vertex or an edge: the directions of rays that
+// graze vertices there are known only to rounding over tiny distances, and
+// windows a hair wide carry the only straight paths past such a vertex.
+// (These failed with a window-length-only drop rule, without the vertex
+// proximity rule, and with the ray through the shared vertex of the input
+// and output edges computed: errors up to 6 % of the diagonal.)
+TEST(Needle_faces, sources_a_hair_from_lines_and_vertices)
+{
+  std::size_t runs = 0;
+  for(unsigned seed = 1; seed <= 300; ++seed) {
+    const int n = 3 + seed % 6;
+    Soup s = flat_square(n);
+    for(double h : {1e-15, 1e-13, 3e-13, 1e-12, 3e-12, 1e-11, 1e-9}) split_at_random(s, 1 + seed % 3, seed * 7 + unsigned(h * 1e14), h);
+    if(seed % 4 == 0) split_at_random(s, 3, seed, 0);
+    const Mesh m = s.mesh();
+    const double tol = 1e-12 * bbox_diagonal(m);
+    auto expect_straight = [&](Geodesic& g, const Point_3& at, const std::string& what) {
+      g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+      std::vector<double> d, ref;
+      for(vertex_descriptor w : vertices(m)) { d.push_back(g.distance(w)); ref.push_back(euclid(m.point(w), at)); }
+      EXPECT_TRUE(distances_match(d, ref, tol, "straight line")) << "seed " << seed << ", " << what;
+      ++runs;
+    };
+    for(std::size_t v = std::size_t((n + 1) * (n + 1)); v < s.points.size(); ++v) {
+      Geodesic g(m);
+      g.add_source(Soup::vd(v));
+      expect_straight(g, s.points[v], "source vertex " + std::to_string(v));
+    }
+    std::mt19937 rng(seed);
+    for(int k = 0; k < 20; ++k) {
+      const Mesh::Face_index f(static_cast<Mesh::size_type>(rng() % num_faces(m)));
+      const double a = std::ldexp(1.0, -int(rng() % 22) - 18), b = (rng() % 2) ? a : 0.5;
+      const Face_location l(f, {{1 - a - b, a, b}});
+      Geodesic g(m);
+      g.add_source(l);
+      expect_straight(g, CGAL::Polygon_mesh_processing::construct_point(l, m),
+                      "source in face " + std::to_string(std::size_t(f)) + " at " + std::to_string(a));
+    }
+  }
+  EXPECT_GT(runs, std::size_t(8000));
+}
+
 // ---------------------------------------------------------------------------
 // Scale: the whole range of double
 

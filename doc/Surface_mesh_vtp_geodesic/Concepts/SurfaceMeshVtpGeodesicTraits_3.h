@@ -126,10 +126,17 @@ public:
 /// provides them as `static` member functions.
 /// @{
 
-  /// A propagated window shorter than this fraction of the length of its edge
-  /// is dropped. The distance error of dropping it is of the order of the square of its width.
-  /// Default model: `1e-12`.
+  /// A propagated window shorter than this fraction of the length of its edge, and seen from
+  /// its pseudo-source under an angle smaller than this (in radians), is dropped. The distance
+  /// error of dropping it is of the order of the square of its width. Default model: `1e-12`.
   double relative_window_length_tolerance() const;
+
+  /// A vertex closer than this fraction of the longest edge of a face to a source point in that
+  /// face, or to the other end of a short edge, emits windows like a pseudo-source: the direction
+  /// of a ray through it from a point that close is known only to rounding divided by their distance.
+  /// Default model: `1e-7` for `double`, scaled by the square root of the machine epsilon of `FT`
+  /// over that of `double`.
+  double relative_vertex_proximity_tolerance() const;
 
   /// Every pruning comparison `a < b` of the default model's `Path_length_comparison` is
   /// evaluated as `a < b * (1 - relative_distance_tolerance())`.

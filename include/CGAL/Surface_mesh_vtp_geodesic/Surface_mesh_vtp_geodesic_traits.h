@@ -139,6 +139,15 @@ public:
   /// Computed lengths are accurate to about 1e-15 relative.
   static double relative_distance_tolerance() { return 1e-11 * precision(); }
 
+  /// A vertex closer than this fraction of the longest edge of a face to a
+  /// source or pseudo-source of that face also emits windows: the
+  /// direction of a ray from a point that close to a vertex through that
+  /// vertex is known only to rounding divided by their distance, and the
+  /// vertex itself carries the paths through it (a path bent there is longer
+  /// than the straight one by at most the square of that error).  Set to
+  /// ten times the square root of the precision.
+  static double relative_vertex_proximity_tolerance() { return 1e-7 * std::sqrt(precision()); }
+
   /// A source or query location whose barycentric coordinate is below this
   /// is taken to lie on the opposite edge (or at a vertex, for two): a vertex
   /// given as a face location is that vertex (CGAL issue 9646).

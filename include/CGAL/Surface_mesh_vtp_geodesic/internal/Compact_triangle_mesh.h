@@ -199,14 +199,26 @@ private:
     for(Index h = 0; h < static_cast<Index>(origin.size()); ++h) corners[fill[origin[h]]++] = h;
   }
 
+  // Whether an edge of the face of h through its origin is shorter than
+  // `tolerance` times the face's longest edge (a zero-length edge, or one
+  // so short that rays through its other end have no accurate direction).
+  bool has_a_short_edge_at(Index h, double tolerance) const
+  {
+    const Index f0 = 3 * face_of(h);
+    const FT longest = (std::max)((std::max)(length[f0], length[f0 + 1]), length[f0 + 2]);
+    return length[h] < FT(tolerance) * longest || length[prev_halfedge(h)] < FT(tolerance) * longest;
+  }
+
   // Shortest paths can bend only at border, saddle (angle sum above 2 pi)
   // and non-manifold vertices: those become pseudo-sources.  So do the
-  // vertices of zero-area faces: no window crosses such a face, and a path
-  // along it is a polyline through its vertices.
+  // vertices of zero-area faces (no window crosses such a face, and a path
+  // along it is a polyline through its vertices) and the ends of edges too
+  // short for the directions through them to be accurate.
   template <class Traits>
   void classify_vertices(const Traits& traits)
   {
     is_pseudo_source.assign(number_of_vertices, 0);
+    const double proximity = traits.relative_vertex_proximity_tolerance();
     std::vector<unsigned char> seen(origin.size(), 0);
     for(std::size_t v = 0; v < number_of_vertices; ++v) {
       const Index b = corner_begin[v], e = corner_begin[v + 1];
@@ -216,6 +228,7 @@ private:
       for(Index c = b; c < e; ++c) {
         const Index h = corners[c];
         if(is_zero_area_face(*this, face_of(h))) degenerate = true;
+        if(has_a_short_edge_at(h, proximity)) degenerate = true;
         angle_sum += std::atan2(CGAL::to_double(apex_y[h]), CGAL::to_double(apex_x[h]));
         if(opposite_halfedge[h] == null_index || opposite_halfedge[prev_halfedge(h)] == null_index) border = true;
       }

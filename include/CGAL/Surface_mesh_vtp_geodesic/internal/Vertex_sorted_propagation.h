@@ -93,6 +93,7 @@ public:
   Vertex_sorted_propagation(const Mesh& mesh, const Traits& traits)
     : m_mesh(mesh),
       m_relative_length_tolerance(FT(traits.relative_window_length_tolerance())),
+      m_relative_proximity_tolerance(FT(traits.relative_vertex_proximity_tolerance())),
       m_margin(traits.path_length_comparison_object())
   {}
 
@@ -119,7 +120,7 @@ public:
     if(m_record) m_record->reset(nh);
     else result.windows.reset(0);
     m_popped.assign(nv, 0);
-    m_is_source.assign(nv, 0);
+    m_emits.assign(nv, 0);
     m_emitted_sigma.assign(nv, infinity());
     m_visited.assign(nh / 3, 0);
     m_visit_epoch.assign(nh / 3, 0);
@@ -148,7 +149,7 @@ public:
       const Point_source<FT>& s = request.sources[i];
       const Index label = static_cast<Index>(i);
       if(s.is_vertex()) {
-        m_is_source[s.vertex] = 1;
+        m_emits[s.vertex] = 1;
         update_distance(s.vertex, FT(0), label);
       } else {
         for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, FT(0), label); });
@@ -199,7 +200,7 @@ public:
   // Bytes held between propagations (the vectors keep their capacity).
   std::size_t memory_bytes() const
   {
-    const std::size_t per_vertex = m_popped.capacity() + m_is_source.capacity() + m_is_target.capacity() +
+    const std::size_t per_vertex = m_popped.capacity() + m_emits.capacity() + m_is_target.capacity() +
                                    m_emitted_sigma.capacity() * sizeof(FT);
     const std::size_t per_face = m_visited.capacity() + m_visit_epoch.capacity() * sizeof(std::size_t);
     const std::size_t per_halfedge = m_pending.capacity() * sizeof(Window_list) + m_is_listed_pending.capacity() +
@@ -223,7 +224,7 @@ private:
     dv = d;
     (*m_nearest_source)[v] = source;
     if(!m_popped[v]) m_queue.push(std::make_pair(d, v));
-    else if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
+    else if(m_mesh.is_pseudo_source[v] || m_emits[v]) m_emissions.push_back(v);
   }
 
   void pop_vertex(Index v)
@@ -232,8 +233,17 @@ private:
     ++m_epoch;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c)
       visit_face(face_of(m_mesh.corners[c]));
-    if(m_mesh.is_pseudo_source[v] || m_is_source[v]) m_emissions.push_back(v);
+    if(m_mesh.is_pseudo_source[v] || m_emits[v]) m_emissions.push_back(v);
     geodesic_update();
+  }
+
+  // v emits windows from now on, like a pseudo-source, whenever its
+  // distance improves (and now, if it was popped already).
+  void emit_also_from(Index v)
+  {
+    if(m_emits[v] || m_mesh.is_pseudo_source[v]) return;
+    m_emits[v] = 1;
+    if(m_popped[v] && (*m_distance)[v] < infinity()) m_emissions.push_back(v);
   }
 
   void mark_popped(Index v)
@@ -299,7 +309,7 @@ private:
         const Index v = m_mesh.origin[h];
         if(m_popped[v]) continue;
         mark_popped(v);
-        if((m_mesh.is_pseudo_source[v] || m_is_source[v]) && (*m_distance)[v] < infinity()) m_emissions.push_back(v);
+        if((m_mesh.is_pseudo_source[v] || m_emits[v]) && (*m_distance)[v] < infinity()) m_emissions.push_back(v);
       }
     }
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
@@ -399,12 +409,15 @@ private:
   void emit_point_source_windows(Index f, const std::array<FT, 3>& b, const FT& sigma, Index source)
   {
     m_secondary = false;
+    const FT longest = (std::max)((std::max)(m_mesh.length[3 * f], m_mesh.length[3 * f + 1]), m_mesh.length[3 * f + 2]);
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
       FT x, y;
       point_in_halfedge_frame(m_mesh, h, b, x, y);
       const FT L = m_mesh.length[h];
       const FT to_origin = CGAL::sqrt(x * x + y * y), to_end = CGAL::sqrt((L - x) * (L - x) + y * y);
-      update_distance(m_mesh.origin[h], sigma + to_origin, source);
+      const Index corner = m_mesh.origin[h];
+      if(to_origin < m_relative_proximity_tolerance * longest) emit_also_from(corner);
+      update_distance(corner, sigma + to_origin, source);
       const Index target = m_mesh.opposite_halfedge[h];
       if(b[(h + 2) % 3] == FT(0) || target == null_index || !(L > FT(0))) continue;   // on this edge, or no face beyond
 
@@ -534,6 +547,7 @@ private:
       o.ox = FT(0); o.oy = FT(0);
       o.ux = cx / o.length; o.uy = cy / o.length;
       o.key_offset = FT(0);
+      o.start_vertex = va; o.end_vertex = vc;
       o.d_start = D[va]; o.d_end = D[vc]; o.d_far = D[vb];
       to_output(L, FT(0), o.far_x, o.far_y);
     } else {
@@ -541,10 +555,12 @@ private:
       o.ox = cx; o.oy = cy;
       o.ux = (L - cx) / o.length; o.uy = -cy / o.length;
       o.key_offset = m_mesh.length[hp];
+      o.start_vertex = vc; o.end_vertex = vb;
       o.d_start = D[vc]; o.d_end = D[vb]; o.d_far = D[va];
       to_output(FT(0), FT(0), o.far_x, o.far_y);
     }
     o.min_length = m_relative_length_tolerance * o.length;
+    o.input_length = L;
     m_output.clear();
   }
 
@@ -588,14 +604,29 @@ private:
       s0 = (std::min)((std::max)(s0, FT(0)), o.length);
       s1 = (std::min)((std::max)(s1, FT(0)), o.length);
     } else {
-      s0 = (!o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x0);
-      s1 = (o.left && ends_at_apex) ? apex_param : output_parameter(n.px, n.py, x1);
+      // A ray through the apex C, or through the vertex the input and output
+      // edges share, ends exactly at that end of the output edge: computing
+      // it intersects two lines through that vertex, which is ill-conditioned
+      // when the pseudo-source lies close to the output edge's line.
+      const bool s0_at_end = o.left ? x0 == FT(0) : ends_at_apex;
+      const bool s1_at_end = o.left ? ends_at_apex : x1 == o.input_length;
+      s0 = s0_at_end ? (o.left ? FT(0) : apex_param) : output_parameter(n.px, n.py, x0);
+      s1 = s1_at_end ? (o.left ? apex_param : o.length) : output_parameter(n.px, n.py, x1);
     }
     n.b0 = (std::min)(s0, s1);
     n.b1 = (std::max)(s0, s1);
-    if(!(n.b1 - n.b0 > o.min_length)) { ++m_stats->dropped_degenerate; return; }
     n.d0 = distance_to_source(n, n.b0);
     n.d1 = distance_to_source(n, n.b1);
+    if(is_too_thin(n, o.min_length)) {
+      ++m_stats->dropped_degenerate;
+      // Its rays graze the vertex next to it, if there is one: that vertex
+      // carries them on (a path bent there is longer by the square of the
+      // window's width).
+      const FT near = m_relative_proximity_tolerance * o.length;
+      if(n.b0 < near) emit_also_from(o.start_vertex);
+      if(n.b1 > o.length - near) emit_also_from(o.end_vertex);
+      return;
+    }
     n.k0 = o.key_offset + x0;
     n.k1 = o.key_offset + x1;
     n.exact0 = n.exact1 = true;
@@ -646,6 +677,17 @@ private:
     w.b0 = b0; w.b1 = b1;
     w.d1 = w.d0; w.d0 = d0;
     w.px = L - w.px; w.py = -w.py;
+  }
+
+  // A window is dropped if it is both short on its edge and thin as seen
+  // from its pseudo-source: a pencil through a short interval from a source
+  // close to the edge's line spans a wide angle and carries the only
+  // shortest paths to a whole sector (next to needle faces).  The sine of
+  // its angle is (b1 - b0) |py| / (d0 d1).
+  bool is_too_thin(const Window& w, const FT& min_length) const
+  {
+    const FT width = w.b1 - w.b0;
+    return !(width > min_length) && !(width * CGAL::abs(w.py) > m_relative_length_tolerance * w.d0 * w.d1);
   }
 
   // Distances only grow along a window's rays: one whose nearest point is
@@ -790,9 +832,10 @@ private:
   {
     bool left;
     Index target;               // the halfedge the output goes to
-    FT length, min_length;
+    FT length, min_length, input_length;
     FT ox, oy, ux, uy;          // origin and x axis of the output frame in the input frame
     FT key_offset;              // position of the input edge on the boundary path
+    Index start_vertex, end_vertex;   // the output edge's ends
     FT d_start, d_end, d_far;   // distances at the output edge's ends and the far input vertex
     FT far_x, far_y;            // the far input vertex in the output frame
   };
@@ -802,6 +845,7 @@ private:
 
   const Mesh& m_mesh;
   const FT m_relative_length_tolerance;
+  const FT m_relative_proximity_tolerance;
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
   std::vector<FT>* m_distance = nullptr;
   std::vector<Index>* m_nearest_source = nullptr;
@@ -809,7 +853,11 @@ private:
   Statistics* m_stats = nullptr;
   Recorded_windows<FT>* m_record = nullptr;
 
-  std::vector<unsigned char> m_popped, m_is_source, m_visited;
+  // Vertices that emit windows besides the mesh's pseudo-sources: the
+  // vertex sources, and the corners a point source is too close to for the
+  // directions of its rays through them to be accurate.
+  std::vector<unsigned char> m_emits;
+  std::vector<unsigned char> m_popped, m_visited;
   std::vector<std::size_t> m_visit_epoch;   // the pop that added each face to the traversed area
   std::size_t m_epoch = 0;
   bool m_secondary = false;                 // propagating inside R rather than the new faces
