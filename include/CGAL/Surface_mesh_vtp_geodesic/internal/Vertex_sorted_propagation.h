@@ -40,6 +40,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -94,6 +95,7 @@ public:
     : m_mesh(mesh),
       m_relative_length_tolerance(FT(traits.relative_window_length_tolerance())),
       m_relative_proximity_tolerance(FT(traits.relative_vertex_proximity_tolerance())),
+      m_one_minus_rounding(FT(1) - FT(8 * DBL_EPSILON * relative_precision<FT>())),
       m_margin(traits.path_length_comparison_object())
   {}
 
@@ -360,7 +362,10 @@ private:
   {
     const FT sigma = (*m_distance)[v];
     const Index source = (*m_nearest_source)[v];
-    if(!(sigma < m_emitted_sigma[v])) return;
+    // Again only if its distance improved by more than rounding: the windows
+    // of a sub-rounding improvement would tie with those already sent (and
+    // be kept beside them: pruning needs a strict win).
+    if(!(sigma < m_emitted_sigma[v] * m_one_minus_rounding)) return;
     m_emitted_sigma[v] = sigma;
     m_secondary = false;   // new windows go first in a waiting list (Section 5.2)
     ++m_stats->pseudo_source_emissions;
@@ -846,6 +851,7 @@ private:
   const Mesh& m_mesh;
   const FT m_relative_length_tolerance;
   const FT m_relative_proximity_tolerance;
+  const FT m_one_minus_rounding;   // 1 - 8 ulps of FT
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
   std::vector<FT>* m_distance = nullptr;
   std::vector<Index>* m_nearest_source = nullptr;
