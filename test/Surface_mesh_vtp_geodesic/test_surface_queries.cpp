@@ -697,7 +697,8 @@ TEST(Threads, concurrent_queries_agree_with_serial_ones)
   EXPECT_EQ(first, serial);
 }
 
-// The visitor sees edge crossings inside edges, vertices, and the source last.
+// The visitor sees the query first, as Surface_mesh_shortest_path's does, then
+// edge crossings inside edges and vertices, and the source last.
 TEST(Path_sequence, events_run_from_the_query_to_the_source)
 {
   std::shared_ptr<const Mesh> m = cached_cgal_mesh("cow.off");
@@ -710,25 +711,43 @@ TEST(Path_sequence, events_run_from_the_query_to_the_source)
   struct Recorder
   {
     const Mesh& mesh;
-    int crossings = 0, vertices_passed = 0, faces_reached = 0;
+    int events = 0, crossings = 0, vertices_passed = 0, faces_reached = 0;
     bool ended = false;
-    vertex_descriptor last_vertex;
-    Location last_location;
+    vertex_descriptor first_vertex, last_vertex;
+    Location first_location, last_location;
     void operator()(halfedge_descriptor h, double t)
     {
       EXPECT_FALSE(ended);
+      EXPECT_GT(events, 0) << "the query comes first";
       EXPECT_FALSE(is_border(h, mesh)) << "the path leaves a face";
       EXPECT_GT(t, 0.);
       EXPECT_LT(t, 1.);
       ++crossings;
+      ++events;
     }
-    void operator()(vertex_descriptor v) { EXPECT_FALSE(ended); ++vertices_passed; last_vertex = v; }
-    void operator()(face_descriptor f, const std::array<double, 3>& b) { EXPECT_FALSE(ended); ended = true; ++faces_reached; last_location = Location(f, b); }
+    void operator()(vertex_descriptor v)
+    {
+      EXPECT_FALSE(ended);
+      if(events++ == 0) first_vertex = v;
+      ++vertices_passed;
+      last_vertex = v;
+    }
+    void operator()(face_descriptor f, const std::array<double, 3>& b)
+    {
+      EXPECT_FALSE(ended);
+      if(events++ == 0) { first_location = Location(f, b); return; }
+      ended = true;
+      ++faces_reached;
+      last_location = Location(f, b);
+    }
   };
   std::size_t to_face_source = 0, to_vertex_source = 0;
   for(const Location& q : random_locations(*m, 100, 17)) {
     Recorder r{*m};
-    g.shortest_path_sequence_to_source_points(q, r);
+    const Geodesic::Shortest_path_result result = g.shortest_path_sequence_to_source_points(q, r);
+    EXPECT_EQ(result.first, g.distance(q));
+    EXPECT_EQ(std::size_t(result.second - g.source_points_begin()), g.nearest_source(q));
+    EXPECT_EQ(r.first_location, q) << "the query, as given, comes first";
     if(g.nearest_source(q) == 0) {
       ++to_face_source;
       EXPECT_EQ(r.faces_reached, 1);
@@ -742,10 +761,16 @@ TEST(Path_sequence, events_run_from_the_query_to_the_source)
   }
   EXPECT_GT(to_face_source, 0u);
   EXPECT_GT(to_vertex_source, 0u);
-  // A query at a source has an empty path.
+  // A query at a source vertex is that one event; at a face source, the query and the source.
   Recorder r{*m};
   g.shortest_path_sequence_to_source_points(vertex_descriptor(1000), r);
-  EXPECT_EQ(r.crossings + r.vertices_passed + r.faces_reached, 0);
+  EXPECT_EQ(r.events, 1);
+  EXPECT_EQ(r.first_vertex, vertex_descriptor(1000));
+  Recorder at_face_source{*m};
+  g.shortest_path_sequence_to_source_points(s, at_face_source);
+  EXPECT_EQ(at_face_source.events, 2);
+  EXPECT_EQ(at_face_source.first_location, s);
+  EXPECT_EQ(at_face_source.last_location, s);
 }
 
 } // namespace

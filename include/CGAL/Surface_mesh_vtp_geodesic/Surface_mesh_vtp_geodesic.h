@@ -20,17 +20,25 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Vertex_sorted_propagation.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/Cartesian_converter.h>
 #include <CGAL/Default.h>
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/property_map.h>
 
 #include <boost/graph/graph_traits.hpp>
+#include <boost/iterator/counting_iterator.hpp>
+#include <boost/iterator/transform_iterator.hpp>
+#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
 #include <array>
@@ -45,6 +53,21 @@
 #include <vector>
 
 namespace CGAL {
+namespace Surface_mesh_vtp_geodesics_3 {
+namespace internal {
+
+// The kernel of the default traits for points of kernel K: K itself, or Epick
+// if K's number type is exact (Epeck): the propagation cannot run on exact
+// numbers (see the static_assert in the class), so it runs on the points
+// rounded to double.
+template <class K, bool exact = std::is_same<typename Algebraic_structure_traits<typename K::FT>::Is_exact,
+                                             Tag_true>::value>
+struct Default_traits_kernel { typedef K type; };
+template <class K>
+struct Default_traits_kernel<K, true> { typedef Epick type; };
+
+} // namespace internal
+} // namespace Surface_mesh_vtp_geodesics_3
 
 /*!
   \ingroup PkgSurfaceMeshVtpGeodesicRef
@@ -63,9 +86,14 @@ namespace CGAL {
           whose faces are triangles
   \tparam Traits a model of `SurfaceMeshVtpGeodesicTraits_3`; defaults to
           `Surface_mesh_vtp_geodesic_traits<K>` where `K` is the kernel of
-          the points of the vertex point map
-  \tparam VertexPointMap a readable property map from vertices to `Traits::Point_3`;
-          defaults to the internal vertex point map of `TriangleMesh`
+          the points of the vertex point map, or `Exact_predicates_inexact_constructions_kernel`
+          if that kernel's number type is exact (`Exact_predicates_exact_constructions_kernel`):
+          `FT` is then `double`
+  \tparam VertexPointMap a readable property map from vertices to points of a \cgal kernel;
+          defaults to the internal vertex point map of `TriangleMesh`. If its points are not
+          `Traits::Point_3`, they are converted with `Cartesian_converter` for the propagation,
+          and the points the class returns are converted back: they are always `Point_3`,
+          the value type of this map.
 
   \pre `tm` is a triangle mesh (checked: a non-triangle face throws `std::invalid_argument`).
 */
@@ -78,8 +106,9 @@ public:
   typedef typename Default::Get<VertexPointMap,
     typename boost::property_map<TriangleMesh, vertex_point_t>::const_type>::type Vertex_point_map;
   typedef typename boost::property_traits<Vertex_point_map>::value_type Point_3;
-  typedef typename Default::Get<Traits,
-    Surface_mesh_vtp_geodesic_traits<typename Kernel_traits<Point_3>::Kernel> >::type Geom_traits;
+  typedef typename Default::Get<Traits, Surface_mesh_vtp_geodesic_traits<
+    typename Surface_mesh_vtp_geodesics_3::internal::Default_traits_kernel<
+      typename Kernel_traits<Point_3>::Kernel>::type> >::type Geom_traits;
   typedef typename Geom_traits::FT FT;
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
@@ -103,6 +132,27 @@ public:
     /// `true` if the source is a vertex
     bool is_vertex() const { return vertex != Graph_traits::null_vertex(); }
   };
+
+private:
+  struct Location_of_source
+  {
+    const Surface_mesh_vtp_geodesic* owner = nullptr;
+    typedef const Face_location& result_type;
+    result_type operator()(std::size_t position) const { return owner->sources()[position].location; }
+  };
+
+public:
+  /// An iterator over the sources in the order of `sources()`, as `Surface_mesh_shortest_path`'s:
+  /// it dereferences to the `Face_location` of each source. It is random access, and
+  /// `it - source_points_begin()` is the position of the source in `sources()`.
+  /// Adding sources keeps it valid; removing one makes the iterators to the sources after it
+  /// point to the next source.
+  typedef boost::transform_iterator<Location_of_source, boost::counting_iterator<std::size_t> >
+    Source_point_iterator;
+  /// What the queries named as in `Surface_mesh_shortest_path` return: the distance to the
+  /// nearest source and that source, or `+infinity` and `source_points_end()` if no source is
+  /// reachable (`Surface_mesh_shortest_path` returns `FT(-1)` there).
+  typedef std::pair<FT, Source_point_iterator> Shortest_path_result;
   /// @}
 
   // Exact number types cannot run the propagation: it compares lengths that tie
@@ -349,52 +399,65 @@ public:
 
   /// Reports the shortest path from `location` to its nearest source to
   /// `visitor`, walking from `location` to the source, as CGAL's
-  /// `Surface_mesh_shortest_path` does:
+  /// `Surface_mesh_shortest_path` does (the visitor is a model of its
+  /// `SurfaceMeshShortestPathVisitor`, and the events are the same):
+  /// - `visitor(f, b)` first: the query, `location` as given;
   /// - `visitor(h, t)`: the path crosses the edge of `h` at
   ///   `(1-t) * source(h) + t * target(h)`, leaving the face of `h`;
-  /// - `visitor(v)`: the path passes through the vertex `v` (or ends there,
-  ///   if `v` is the source);
-  /// - `visitor(f, b)`: the path ends at the source at `b` in face `f`.
-  /// Nothing is reported if no source is reachable, or if `location` is a source.
+  /// - `visitor(v)`: the path passes through the vertex `v`, or ends at the source `v`;
+  /// - `visitor(f, b)` last: the path ends at the source at `b` in face `f` (a source
+  ///   inside a face or on an edge).
+  ///
+  /// Nothing is reported if no source is reachable.
+  /// \returns the distance and the nearest source, as `shortest_distance_to_source_points()`
   template <class Visitor>
-  void shortest_path_sequence_to_source_points(const Face_location& location, Visitor& visitor) const
+  Shortest_path_result shortest_path_sequence_to_source_points(const Face_location& location, Visitor& visitor) const
   {
+    const Shortest_path_result r = result(distance(location), nearest_source(location));
+    if(r.second == source_points_end()) return r;
+    visitor(location.first, location.second);
     const Point_source p = query_point(location);
-    if(p.is_vertex()) { trace_from_vertex(p.vertex, visitor); return; }
-    trace(p.face, p.barycentric, visitor);
+    if(p.is_vertex()) trace_from_vertex(p.vertex, visitor);
+    else trace(p.face, p.barycentric, visitor);
+    if(r.first == FT(0)) report_source(source_point(r.second), visitor);   // at a source the walk is empty
+    return r;
   }
 
   /// Reports the shortest path from the vertex `v` to its nearest source to
-  /// `visitor`, as the overload taking a location does.
+  /// `visitor`, as the overload taking a location does, beginning with `visitor(v)`.
+  /// A source vertex is reported once, as `Surface_mesh_shortest_path` does.
   template <class Visitor>
-  void shortest_path_sequence_to_source_points(vertex_descriptor v, Visitor& visitor) const
+  Shortest_path_result shortest_path_sequence_to_source_points(vertex_descriptor v, Visitor& visitor) const
   {
-    check_up_to_date();
+    const Shortest_path_result r = result(distance(v), nearest_source(v));
+    if(r.second == source_points_end()) return r;
+    visitor(v);
     trace_from_vertex(index(v), visitor);
+    if(r.first == FT(0) && source_point(r.second).vertex != v) report_source(source_point(r.second), visitor);
+    return r;
   }
 
   /// Writes the points of the shortest path from `location` to its nearest
-  /// source to `out`: `location` itself first, the source last.  Its length
-  /// is `distance(location)`.  Writes nothing if no source is reachable.
+  /// source to `out`, one per event of `shortest_path_sequence_to_source_points()`:
+  /// `location` itself first, the source last.  Its length is `distance(location)`.
+  /// Writes nothing if no source is reachable.
+  /// \returns the distance and the nearest source, as `shortest_distance_to_source_points()`
   template <class OutputIterator>
-  OutputIterator shortest_path_points_to_source_points(const Face_location& location, OutputIterator out) const
+  Shortest_path_result shortest_path_points_to_source_points(const Face_location& location, OutputIterator out) const
   {
-    const Point_source p = query_point(location);
-    return points_of_path(p, out, [&](Point_visitor<OutputIterator>& visitor) {
-      if(p.is_vertex()) trace_from_vertex(p.vertex, visitor);
-      else trace(p.face, p.barycentric, visitor);
-    });
+    field();   // a path from a vertex needs the windows too
+    Point_visitor<OutputIterator> visitor{*this, out};
+    return shortest_path_sequence_to_source_points(location, visitor);
   }
 
   /// Writes the points of the shortest path from the vertex `v` to its
   /// nearest source to `out`: the point of `v` first, the source last.
   template <class OutputIterator>
-  OutputIterator shortest_path_points_to_source_points(vertex_descriptor v, OutputIterator out) const
+  Shortest_path_result shortest_path_points_to_source_points(vertex_descriptor v, OutputIterator out) const
   {
-    check_up_to_date();
-    Point_source p;
-    p.vertex = index(v);
-    return points_of_path(p, out, [&](Point_visitor<OutputIterator>& visitor) { trace_from_vertex(p.vertex, visitor); });
+    field();
+    Point_visitor<OutputIterator> visitor{*this, out};
+    return shortest_path_sequence_to_source_points(v, visitor);
   }
 
   /// Writes the isolines of the distance field at `level` to `out` as
@@ -470,10 +533,202 @@ public:
   }
   /// @}
 
+  /// \name Surface_mesh_shortest_path Vocabulary
+  /// The names of CGAL's `Surface_mesh_shortest_path`, over the members above, so that code
+  /// written for it compiles here (see the manual, "Migrating from Surface_mesh_shortest_path").
+  /// The differences that remain: the distances are computed by `propagate()` or
+  /// `build_sequence_tree()`, called explicitly, not by the first query, because the queries are
+  /// `const` and may run concurrently (a query before it throws `std::logic_error`); an
+  /// unreachable point has distance `+infinity`, not `-1`; a source already added is not added
+  /// again; barycentric coordinates are `FT` (`double` for an exact kernel, see `Geom_traits`).
+  /// The order of barycentric coordinates, of path points and of visitor events is
+  /// `Surface_mesh_shortest_path`'s.
+  /// @{
+
+  typedef TriangleMesh Triangle_mesh;
+  typedef typename Kernel_traits<Point_3>::Kernel::Ray_3 Ray_3;
+  /// The `AABB_tree` traits of `locate()` when none is given.
+  typedef AABB_traits<typename Kernel_traits<Point_3>::Kernel,
+                      AABB_face_graph_triangle_primitive<TriangleMesh, Vertex_point_map> > AABB_face_graph_traits;
+
+  /// Adds `v` as a source; returns an iterator to it (to the existing source if it already is one).
+  Source_point_iterator add_source_point(vertex_descriptor v)
+  {
+    Point_source s;
+    s.vertex = index(v);
+    return add_and_find(s);
+  }
+
+  /// Adds the point of face `f` at barycentric coordinates `b`, as `add_source()`; returns an iterator to it.
+  Source_point_iterator add_source_point(face_descriptor f, const Barycentric_coordinates& b)
+  {
+    return add_and_find(point_source(Face_location(f, b)));
+  }
+
+  /// Adds the point `location`; returns an iterator to it.
+  Source_point_iterator add_source_point(const Face_location& location) { return add_and_find(point_source(location)); }
+
+  /// Adds every vertex or `Face_location` of [`begin`, `end`); returns an iterator to the source
+  /// `*begin` is (`source_points_end()` if the range is empty).
+  template <class InputIterator>
+  Source_point_iterator add_source_points(InputIterator begin, InputIterator end)
+  {
+    if(begin == end) return source_points_end();
+    const Source_point_iterator first = add_source_point(*begin);
+    while(++begin != end) add_source_point(*begin);
+    return first;
+  }
+
+  /// Removes the source `it` points to.
+  void remove_source_point(Source_point_iterator it) { remove(m_request.sources[*it.base()]); }
+  /// Removes every source.
+  void remove_all_source_points() { clear_sources(); }
+  /// Removes every source: the object answers as if it had just been constructed.
+  void clear() { clear_sources(); }
+
+  /// `propagate()`, unless the distances are up to date.
+  void build_sequence_tree()
+  {
+    if(!is_up_to_date()) propagate();
+  }
+  /// `!is_up_to_date()`.
+  bool changed_since_last_build() const { return !is_up_to_date(); }
+
+  Source_point_iterator source_points_begin() const
+  {
+    return Source_point_iterator(boost::counting_iterator<std::size_t>(0), Location_of_source{this});
+  }
+  Source_point_iterator source_points_end() const
+  {
+    return Source_point_iterator(boost::counting_iterator<std::size_t>(sources().size()), Location_of_source{this});
+  }
+  std::size_t number_of_source_points() const { return sources().size(); }
+
+  /// `distance(v)` and the nearest source (`+infinity` and `source_points_end()` if none is reachable).
+  Shortest_path_result shortest_distance_to_source_points(vertex_descriptor v) const
+  {
+    return result(distance(v), nearest_source(v));
+  }
+
+  /// The distance at the point of `f` at `b` and the nearest source.
+  Shortest_path_result shortest_distance_to_source_points(face_descriptor f, const Barycentric_coordinates& b) const
+  {
+    const Face_location location(f, b);
+    return result(distance(location), nearest_source(location));
+  }
+
+  /// `shortest_path_sequence_to_source_points(Face_location(f, b), visitor)`.
+  template <class Visitor>
+  Shortest_path_result shortest_path_sequence_to_source_points(face_descriptor f, const Barycentric_coordinates& b,
+                                                               Visitor& visitor) const
+  {
+    return shortest_path_sequence_to_source_points(Face_location(f, b), visitor);
+  }
+
+  /// `shortest_path_points_to_source_points(Face_location(f, b), out)`.
+  template <class OutputIterator>
+  Shortest_path_result shortest_path_points_to_source_points(face_descriptor f, const Barycentric_coordinates& b,
+                                                             OutputIterator out) const
+  {
+    return shortest_path_points_to_source_points(Face_location(f, b), out);
+  }
+
+  /// The point of face `f` at barycentric coordinates `b`.
+  Point_3 point(face_descriptor f, const Barycentric_coordinates& b) const { return point(face_index(f), b); }
+
+  /// The point `(1-t) * source(h) + t * target(h)`.
+  Point_3 point(halfedge_descriptor h, const FT& t) const
+  {
+    typename Geom_traits::Construct_barycenter_3 barycenter = m_traits.construct_barycenter_3_object();
+    return to_point_3(barycenter(traits_point(source(h, m_tm)), FT(1) - t, traits_point(target(h, m_tm)), t));
+  }
+
+  /// The point of `v`.
+  Point_3 point(vertex_descriptor v) const { return get(m_vpm, v); }
+
+  /// The location of `v` in one of its faces (`null_face()` for an isolated vertex).
+  Face_location face_location(vertex_descriptor v) const { return vertex_location(index(v)); }
+
+  /// The location of `(1-t) * source(h) + t * target(h)` in the face of `h` (of its opposite on the border).
+  Face_location face_location(halfedge_descriptor h, FT t) const
+  {
+    if(is_border(h, m_tm)) {
+      h = opposite(h, m_tm);
+      t = FT(1) - t;
+    }
+    Barycentric_coordinates b{{FT(0), FT(0), FT(0)}};
+    int k = 0;
+    for(halfedge_descriptor g : halfedges_around_face(halfedge(face(h, m_tm), m_tm), m_tm)) {
+      if(g == h) break;
+      ++k;
+    }
+    b[k] = FT(1) - t;
+    b[(k + 1) % 3] = t;
+    return Face_location(face(h, m_tm), b);
+  }
+
+  /// Fills `tree` with the faces of the mesh, for `locate(p, tree)` and `locate(ray, tree)`
+  /// (`Polygon_mesh_processing::build_AABB_tree()`).
+  template <class AABBTraits>
+  void build_aabb_tree(AABB_tree<AABBTraits>& tree) const
+  {
+    Polygon_mesh_processing::build_AABB_tree(m_tm, tree, parameters::vertex_point_map(m_vpm));
+  }
+
+  /// The location of the point of the mesh nearest to `p` (`Polygon_mesh_processing::locate_with_AABB_tree()`).
+  /// Builds an AABB tree: to locate several points, build one with `build_aabb_tree()` and pass it.
+  template <class AABBTraits = AABB_face_graph_traits>
+  Face_location locate(const Point_3& p) const
+  {
+    AABB_tree<AABBTraits> tree;
+    build_aabb_tree(tree);
+    return locate(p, tree);
+  }
+
+  template <class AABBTraits>
+  Face_location locate(const Point_3& p, const AABB_tree<AABBTraits>& tree) const
+  {
+    return to_face_location(Polygon_mesh_processing::locate_with_AABB_tree(
+      p, tree, m_tm, parameters::vertex_point_map(m_vpm)));
+  }
+
+  /// The location of the first intersection of `ray` with the mesh, or `null_face()` if none.
+  template <class AABBTraits = AABB_face_graph_traits>
+  Face_location locate(const Ray_3& ray) const
+  {
+    AABB_tree<AABBTraits> tree;
+    build_aabb_tree(tree);
+    return locate(ray, tree);
+  }
+
+  template <class AABBTraits>
+  Face_location locate(const Ray_3& ray, const AABB_tree<AABBTraits>& tree) const
+  {
+    return to_face_location(Polygon_mesh_processing::locate_with_AABB_tree(
+      ray, tree, m_tm, parameters::vertex_point_map(m_vpm)));
+  }
+
+  /// As `Surface_mesh_shortest_path`'s static functions: the points of a location, of an edge
+  /// parameter and of a vertex of `tm`, through its internal vertex point map.
+  static Point_3 point(face_descriptor f, const Barycentric_coordinates& b, const TriangleMesh& tm)
+  {
+    return Polygon_mesh_processing::construct_point(Face_location(f, b), tm);
+  }
+  static Point_3 point(halfedge_descriptor h, const FT& t, const TriangleMesh& tm)
+  {
+    typename Kernel_traits<Point_3>::Kernel::Construct_barycenter_3 barycenter;
+    return barycenter(get(vertex_point, tm, source(h, tm)), FT(1) - t, get(vertex_point, tm, target(h, tm)), t);
+  }
+  static Point_3 point(vertex_descriptor v, const TriangleMesh& tm) { return get(vertex_point, tm, v); }
+  /// @}
+
   /// The traits object, held by value.
   const Geom_traits& geom_traits() const { return m_traits; }
 
 private:
+  typedef typename Geom_traits::Point_3 Traits_point_3;
+  typedef typename Kernel_traits<Point_3>::Kernel Point_kernel;
+  typedef typename Kernel_traits<Traits_point_3>::Kernel Traits_kernel;
   typedef Surface_mesh_vtp_geodesics_3::internal::Index internal_index;
   typedef Surface_mesh_vtp_geodesics_3::internal::Point_source<FT> Point_source;
   typedef Surface_mesh_vtp_geodesics_3::internal::Surface_distance_field<FT> Field;
@@ -522,7 +777,11 @@ private:
       m_vertex_index.set(v, static_cast<internal_index>(i));
       ++internal_vertices;
     }
-    m_mesh.build(m_tm, [this](vertex_descriptor v) { return m_vertex_index.find(v); }, m_vertices.size(), m_vpm, m_traits);
+    m_mesh.build(m_tm, [this](vertex_descriptor v) { return m_vertex_index.find(v); }, m_vertices.size(),
+                 boost::make_function_property_map<vertex_descriptor>([this](vertex_descriptor v) -> decltype(auto) {
+                   return traits_point(v);
+                 }),
+                 m_traits);
     m_faces.reserve(m_mesh.number_of_faces);
     m_halfedges.reserve(3 * m_mesh.number_of_faces);
     for(face_descriptor f : faces(m_tm)) {
@@ -635,11 +894,25 @@ private:
 
   Point_3 point(internal_index f, const Barycentric_coordinates& b) const
   {
-    const Point_3 p[3] = { get(m_vpm, target(prev(m_halfedges[3 * f], m_tm), m_tm)),
-                           get(m_vpm, target(m_halfedges[3 * f], m_tm)),
-                           get(m_vpm, target(next(m_halfedges[3 * f], m_tm), m_tm)) };
+    const Traits_point_3 p[3] = { traits_point(target(prev(m_halfedges[3 * f], m_tm), m_tm)),
+                                  traits_point(target(m_halfedges[3 * f], m_tm)),
+                                  traits_point(target(next(m_halfedges[3 * f], m_tm), m_tm)) };
     typename Geom_traits::Construct_barycenter_3 barycenter = m_traits.construct_barycenter_3_object();
-    return barycenter(p[0], b[0], p[1], b[1], p[2], b[2]);
+    return to_point_3(barycenter(p[0], b[0], p[1], b[1], p[2], b[2]));
+  }
+
+  // The point of vertex v for the traits: points of another kernel (an exact
+  // one) are converted for the propagation, and its results converted back.
+  decltype(auto) traits_point(vertex_descriptor v) const
+  {
+    if constexpr(std::is_same<Point_3, Traits_point_3>::value) return get(m_vpm, v);
+    else return Cartesian_converter<Point_kernel, Traits_kernel>()(get(m_vpm, v));
+  }
+
+  Point_3 to_point_3(const Traits_point_3& p) const
+  {
+    if constexpr(std::is_same<Point_3, Traits_point_3>::value) return p;
+    else return Cartesian_converter<Traits_kernel, Point_kernel>()(p);
   }
 
   template <class Visitor>
@@ -673,28 +946,45 @@ private:
   {
     const Surface_mesh_vtp_geodesic& owner;
     OutputIterator out;
-    void operator()(halfedge_descriptor h, const FT& t)
-    {
-      typename Geom_traits::Construct_barycenter_3 barycenter = owner.m_traits.construct_barycenter_3_object();
-      *out++ = barycenter(get(owner.m_vpm, source(h, owner.m_tm)), FT(1) - t, get(owner.m_vpm, target(h, owner.m_tm)), t);
-    }
-    void operator()(vertex_descriptor v) { *out++ = get(owner.m_vpm, v); }
-    void operator()(face_descriptor f, const Barycentric_coordinates& b)
-    {
-      *out++ = owner.point(owner.face_index(f), b);
-    }
+    void operator()(halfedge_descriptor h, const FT& t) { *out++ = owner.point(h, t); }
+    void operator()(vertex_descriptor v) { *out++ = owner.point(v); }
+    void operator()(face_descriptor f, const Barycentric_coordinates& b) { *out++ = owner.point(f, b); }
   };
 
-  template <class OutputIterator, class Trace>
-  OutputIterator points_of_path(const Point_source& p, OutputIterator out, Trace trace_path) const
+  Source_point_iterator add_and_find(const Point_source& s)
   {
-    const Field& fd = field();   // a path from a vertex needs the windows too
-    const FT d = p.is_vertex() ? m_result.distance[p.vertex] : fd.distance(p.face, p.barycentric);
-    if(!fd.is_exact(d)) return out;
-    *out++ = p.is_vertex() ? get(m_vpm, m_vertices[p.vertex]) : point(p.face, p.barycentric);
-    Point_visitor<OutputIterator> visitor{*this, out};
-    trace_path(visitor);
-    return visitor.out;
+    add(s);
+    const auto it = std::find(m_request.sources.begin(), m_request.sources.end(), s);
+    return source_points_begin() + (it - m_request.sources.begin());
+  }
+
+  // A location of another number type (PMP::locate with an exact kernel) in FT.
+  template <class Location>
+  static Face_location to_face_location(const Location& l)
+  {
+    typedef typename std::decay<decltype(l.second[0])>::type Coordinate;
+    Barycentric_coordinates b;
+    for(int k = 0; k < 3; ++k) {
+      if constexpr(std::is_same<Coordinate, FT>::value) b[k] = l.second[k];
+      else b[k] = FT(CGAL::to_double(l.second[k]));
+    }
+    return Face_location(l.first, b);
+  }
+
+  Shortest_path_result result(const FT& d, std::size_t nearest) const
+  {
+    if(nearest == std::size_t(-1))
+      return Shortest_path_result(Surface_mesh_vtp_geodesics_3::internal::infinity<FT>(), source_points_end());
+    return Shortest_path_result(d, source_points_begin() + static_cast<std::ptrdiff_t>(nearest));
+  }
+
+  const Source_point& source_point(Source_point_iterator it) const { return sources()[*it.base()]; }
+
+  template <class Visitor>
+  static void report_source(const Source_point& s, Visitor& visitor)
+  {
+    if(s.is_vertex()) visitor(s.vertex);
+    else visitor(s.location.first, s.location.second);
   }
 
   const TriangleMesh& m_tm;
