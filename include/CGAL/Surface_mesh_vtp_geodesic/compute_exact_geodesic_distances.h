@@ -41,7 +41,8 @@ namespace Surface_mesh_vtp_geodesics_3 {
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{an instance of a kernel, which the function wraps in
                             `Surface_mesh_vtp_geodesic_traits` (not a traits class)}
-      \cgalParamType{a model of `Kernel` whose `FT` is a floating-point type}
+      \cgalParamType{a model of `Kernel` whose `FT` is a floating-point type (an exact kernel is
+                     replaced by `Exact_predicates_inexact_constructions_kernel`, as in the class)}
       \cgalParamDefault{the kernel of the points of the vertex point map}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_distance}
@@ -71,13 +72,18 @@ void compute_exact_geodesic_distances(const TriangleMesh& tm, VertexDistanceMap 
                                       )
 {
   typedef typename GetVertexPointMap<TriangleMesh, CGAL_NP_CLASS>::const_type VPM;
-  typedef typename GetGeomTraits<TriangleMesh, CGAL_NP_CLASS>::type Kernel;
+  typedef typename GetGeomTraits<TriangleMesh, CGAL_NP_CLASS>::type Given_kernel;
+  // An exact kernel runs on Epick, as in the class.
+  typedef typename internal::Default_traits_kernel<Given_kernel>::type Kernel;
   typedef Surface_mesh_vtp_geodesic_traits<Kernel> Traits;
+  Kernel kernel;
+  if constexpr(std::is_same<Kernel, Given_kernel>::value)
+    kernel = CGAL::parameters::choose_parameter<Kernel>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
   Surface_mesh_vtp_geodesic<TriangleMesh, Traits, VPM> geodesic(
     tm,
     CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                  get_const_property_map(vertex_point, tm)),
-    Traits(CGAL::parameters::choose_parameter<Kernel>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits))));
+    Traits(kernel));
   geodesic.add_sources(sources);
   // Only vertex distances are asked for: the windows need not be kept.
   geodesic.propagate(Named_function_parameters<bool, internal_np::record_windows_t, CGAL_NP_CLASS>(false, np));
