@@ -9,11 +9,11 @@ if(SMVG_BUILD_EXAMPLES)
 
   # The examples need no compile definition: each finds its default mesh
   # itself (see default_mesh.h), and runs under ctest with it.
-  foreach(example vtp_single_source vtp_surface_queries vtp_kernel_comparison)
+  foreach(example vtp_single_source vtp_surface_queries vtp_kernel_comparison vtp_migrating_from_smsp)
     add_executable(${example} ${example}.cpp)
     target_link_libraries(${example} PRIVATE CGAL::Surface_mesh_vtp_geodesic)
     if(SMVG_BUILD_TESTS)
-      set(work_dir ${CMAKE_CURRENT_BINARY_DIR}/run_${example})   # vtp_surface_queries writes a file
+      set(work_dir ${CMAKE_CURRENT_BINARY_DIR}/run_${example})   # vtp_surface_queries and vtp_migrating_from_smsp write files
       file(MAKE_DIRECTORY ${work_dir})
       add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY ${work_dir})
       # In the build tree the shipped elephant must be found, not the fallback cube.

@@ -68,7 +68,7 @@ cat >"$WORK/parent/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.14)
 project(Smvg_parent LANGUAGES CXX)
 add_subdirectory("${SMVG_SOURCE_DIR}" smvg)
-foreach(target vtp_geodesic_distances vtp_single_source vtp_surface_queries vtp_kernel_comparison
+foreach(target vtp_geodesic_distances vtp_single_source vtp_surface_queries vtp_kernel_comparison vtp_migrating_from_smsp
                vtp_benchmark smvg_test_oracle test_against_smsp)
   if(TARGET ${target})
     message(FATAL_ERROR "add_subdirectory built ${target}: tests, examples and benchmark must be off")
@@ -91,7 +91,7 @@ cmake --build "$WORK/parent/build" -j"$JOBS" >/dev/null
 
 step "4. the examples alone, against the installed package"
 mkdir -p "$WORK/examples/run"
-EXAMPLES="vtp_single_source vtp_surface_queries vtp_kernel_comparison"
+EXAMPLES="vtp_single_source vtp_surface_queries vtp_kernel_comparison vtp_migrating_from_smsp"
 for f in $EXAMPLES; do cp "$SRC/examples/Surface_mesh_vtp_geodesic/$f.cpp" "$WORK/examples/"; done
 cp "$SRC"/examples/Surface_mesh_vtp_geodesic/*.h "$WORK/examples/"
 cat >"$WORK/examples/CMakeLists.txt" <<CMAKE
