@@ -35,6 +35,17 @@ if(TARGET vtp_geodesic_distances)
   target_compile_definitions(test_surface_queries PRIVATE SMVG_CLI_TOOL="$<TARGET_FILE:vtp_geodesic_distances>")
   add_dependencies(test_surface_queries vtp_geodesic_distances)
 endif()
+smvg_add_gtest(test_graph_models unit)
+if(TARGET vtp_migrating_from_smsp)
+  # It runs the example rewritten from SMSP's and compares its files with SMSP.
+  set(migrating_work_dir ${CMAKE_CURRENT_BINARY_DIR}/migrating_from_smsp)
+  file(MAKE_DIRECTORY ${migrating_work_dir})
+  target_compile_definitions(test_graph_models PRIVATE
+    SMVG_MIGRATING_EXAMPLE="$<TARGET_FILE:vtp_migrating_from_smsp>"
+    SMVG_EXAMPLE_MESH="${PROJECT_SOURCE_DIR}/examples/Surface_mesh_vtp_geodesic/data/elephant.off"
+    SMVG_TEST_WORK_DIR="${migrating_work_dir}")
+  add_dependencies(test_graph_models vtp_migrating_from_smsp)
+endif()
 smvg_add_gtest(test_extended_sweep extended)
 
 # An exact kernel is refused at compile time, with the reason.

@@ -3,6 +3,9 @@
 
 #include "vtp_test_meshes.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 
@@ -72,6 +75,57 @@ Smsp_answers smsp_answers(const Mesh& m, const std::vector<vertex_descriptor>& v
     a.query_distance.push_back(x < 0 ? inf : x);
   }
   return a;
+}
+
+Smsp_paths smsp_paths_to_every_vertex(const Mesh& m, const Location& source)
+{
+  typedef CGAL::Surface_mesh_shortest_path_traits<K, Mesh> Traits;
+  CGAL::Surface_mesh_shortest_path<Traits> sp(m);
+  sp.add_source_point(source.first, source.second);
+  Smsp_paths r;
+  for(vertex_descriptor v : vertices(m)) {
+    const double d = CGAL::to_double(sp.shortest_distance_to_source_points(v).first);
+    r.distance.push_back(d < 0 ? inf : d);
+    r.path.emplace_back();
+    sp.shortest_path_points_to_source_points(v, std::back_inserter(r.path.back()));
+  }
+  return r;
+}
+
+namespace {
+
+struct Event_recorder
+{
+  std::vector<Path_event> events;
+  void operator()(Mesh::Halfedge_index h, double t) { events.push_back({Path_event::edge, std::size_t(h), {{t, 0, 0}}}); }
+  void operator()(vertex_descriptor v) { events.push_back({Path_event::vertex, std::size_t(v), {{0, 0, 0}}}); }
+  void operator()(Mesh::Face_index f, const std::array<double, 3>& b) { events.push_back({Path_event::face, std::size_t(f), b}); }
+};
+
+} // namespace
+
+std::vector<Path_event> smsp_sequence(const Mesh& m, const Location& source, const Location& query)
+{
+  typedef CGAL::Surface_mesh_shortest_path_traits<K, Mesh> Traits;
+  CGAL::Surface_mesh_shortest_path<Traits> sp(m);
+  sp.add_source_point(source.first, source.second);
+  Event_recorder r;
+  sp.shortest_path_sequence_to_source_points(query.first, query.second, r);
+  return r.events;
+}
+
+std::vector<Location> smsp_locate(const Mesh& m, const std::vector<Point_3>& points, const std::vector<K::Ray_3>& rays)
+{
+  typedef CGAL::Surface_mesh_shortest_path_traits<K, Mesh> Traits;
+  typedef CGAL::Surface_mesh_shortest_path<Traits> Shortest_path;
+  typedef CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > AABB_traits;
+  Shortest_path sp(m);
+  CGAL::AABB_tree<AABB_traits> tree;
+  sp.build_aabb_tree(tree);
+  std::vector<Location> r;
+  for(const Point_3& p : points) r.push_back(sp.locate(p, tree));
+  for(const K::Ray_3& ray : rays) r.push_back(sp.locate(ray, tree));
+  return r;
 }
 
 } // namespace vtp_test

@@ -198,6 +198,29 @@ struct Smsp_answers
 Smsp_answers smsp_answers(const Mesh& m, const std::vector<vertex_descriptor>& vertex_sources,
                           const std::vector<Location>& point_sources, const std::vector<Location>& queries);
 
+/// What CGAL's example shortest_paths.cpp computes with Surface_mesh_shortest_path
+/// from one source point: for every vertex, its distance (+infinity where SMSP
+/// says -1) and the points of its shortest path.
+struct Smsp_paths
+{
+  std::vector<double> distance;
+  std::vector<std::vector<Point_3> > path;
+};
+Smsp_paths smsp_paths_to_every_vertex(const Mesh& m, const Location& source);
+
+/// One call of a shortest path visitor: a crossing of halfedge h at t, a vertex, or a face location.
+struct Path_event
+{
+  enum Kind { edge, vertex, face } kind;
+  std::size_t index;            // halfedge, vertex or face
+  std::array<double, 3> value;  // t (value[0]) or barycentric coordinates
+};
+/// SMSP's shortest_path_sequence_to_source_points() from `query` to `source`.
+std::vector<Path_event> smsp_sequence(const Mesh& m, const Location& source, const Location& query);
+
+/// Surface_mesh_shortest_path::locate() of points and rays, with an AABB tree.
+std::vector<Location> smsp_locate(const Mesh& m, const std::vector<Point_3>& points, const std::vector<K::Ray_3>& rays);
+
 /// Dijkstra along the edges: an upper bound of the geodesic distance.
 template <class PolygonMesh>
 std::vector<double> dijkstra_distances(const PolygonMesh& pm,
