@@ -13,7 +13,7 @@ endif()
 option(SMVG_BUILD_TESTS "Build the tests (needs GoogleTest and Eigen)" ${SMVG_TOP_LEVEL})
 option(SMVG_BUILD_EXAMPLES "Build the examples and the command-line tool" ${SMVG_TOP_LEVEL})
 option(SMVG_BUILD_BENCHMARK "Build the benchmark (needs Eigen, for Heat_method_3)" ${SMVG_TOP_LEVEL})
-option(SMVG_BUILD_PYTHON "Build the Python module (not written yet)" ${SMVG_TOP_LEVEL})
+option(SMVG_BUILD_PYTHON "Build the Python module vtp_geodesic (needs pybind11: skipped with a message without it)" ${SMVG_TOP_LEVEL})
 
 if(SMVG_TOP_LEVEL)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
