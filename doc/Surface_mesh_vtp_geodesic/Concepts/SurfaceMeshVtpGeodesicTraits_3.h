@@ -38,7 +38,9 @@ public:
   /// or one without a square root is refused at compile time by `CGAL::Surface_mesh_vtp_geodesic`.
   typedef unspecified_type FT;
 
-  /// The 3D point type. It must be the value type of the vertex point map.
+  /// The 3D point type. The points of the vertex point map are converted to it with
+  /// `CGAL::Cartesian_converter` if they are of another kernel (an exact one, say), and the
+  /// points the class returns are converted back.
   typedef unspecified_type Point_3;
 
   /// The pruning rule set tag, one of (in `CGAL::Surface_mesh_vtp_geodesics_3`)

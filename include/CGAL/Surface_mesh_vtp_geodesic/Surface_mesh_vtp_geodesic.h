@@ -545,7 +545,9 @@ public:
   /// `Surface_mesh_shortest_path`'s.
   /// @{
 
+  /// `TriangleMesh`
   typedef TriangleMesh Triangle_mesh;
+  /// The ray type of `locate()`: that of the kernel of `Point_3`.
   typedef typename Kernel_traits<Point_3>::Kernel::Ray_3 Ray_3;
   /// The `AABB_tree` traits of `locate()` when none is given.
   typedef AABB_traits<typename Kernel_traits<Point_3>::Kernel,
@@ -594,14 +596,17 @@ public:
   /// `!is_up_to_date()`.
   bool changed_since_last_build() const { return !is_up_to_date(); }
 
+  /// The first source, in the order of `sources()`.
   Source_point_iterator source_points_begin() const
   {
     return Source_point_iterator(boost::counting_iterator<std::size_t>(0), Location_of_source{this});
   }
+  /// Past the last source.
   Source_point_iterator source_points_end() const
   {
     return Source_point_iterator(boost::counting_iterator<std::size_t>(sources().size()), Location_of_source{this});
   }
+  /// `sources().size()`.
   std::size_t number_of_source_points() const { return sources().size(); }
 
   /// `distance(v)` and the nearest source (`+infinity` and `source_points_end()` if none is reachable).
@@ -685,6 +690,7 @@ public:
     return locate(p, tree);
   }
 
+  /// As `locate(p)`, in `tree`, filled by `build_aabb_tree()`.
   template <class AABBTraits>
   Face_location locate(const Point_3& p, const AABB_tree<AABBTraits>& tree) const
   {
@@ -701,6 +707,7 @@ public:
     return locate(ray, tree);
   }
 
+  /// As `locate(ray)`, in `tree`, filled by `build_aabb_tree()`.
   template <class AABBTraits>
   Face_location locate(const Ray_3& ray, const AABB_tree<AABBTraits>& tree) const
   {
@@ -708,17 +715,19 @@ public:
       ray, tree, m_tm, parameters::vertex_point_map(m_vpm)));
   }
 
-  /// As `Surface_mesh_shortest_path`'s static functions: the points of a location, of an edge
-  /// parameter and of a vertex of `tm`, through its internal vertex point map.
+  /// As `Surface_mesh_shortest_path`'s static functions: the point at `b` in the face `f` of `tm`,
+  /// through its internal vertex point map.
   static Point_3 point(face_descriptor f, const Barycentric_coordinates& b, const TriangleMesh& tm)
   {
     return Polygon_mesh_processing::construct_point(Face_location(f, b), tm);
   }
+  /// The point `(1-t) * source(h) + t * target(h)` of `tm`.
   static Point_3 point(halfedge_descriptor h, const FT& t, const TriangleMesh& tm)
   {
     typename Kernel_traits<Point_3>::Kernel::Construct_barycenter_3 barycenter;
     return barycenter(get(vertex_point, tm, source(h, tm)), FT(1) - t, get(vertex_point, tm, target(h, tm)), t);
   }
+  /// The point of the vertex `v` of `tm`.
   static Point_3 point(vertex_descriptor v, const TriangleMesh& tm) { return get(vertex_point, tm, v); }
   /// @}
 
