@@ -64,8 +64,6 @@ std::shared_ptr<const Mesh> elephant()
 // --------------------------------------------------------------------------
 // Migrating from Surface_mesh_shortest_path
 
-#if defined(SMVG_MIGRATING_EXAMPLE) && defined(SMVG_EXAMPLE_MESH) && defined(SMVG_TEST_WORK_DIR)
-
 std::vector<double> read_distances(const std::string& path)
 {
   std::ifstream in(path);
@@ -98,6 +96,9 @@ std::vector<std::vector<Point_3> > read_polylines(const std::string& path)
 // the distances too.
 TEST(Migrating_from_smsp, the_rewritten_example_writes_what_smsp_computes)
 {
+#if !defined(SMVG_MIGRATING_EXAMPLE) || !defined(SMVG_EXAMPLE_MESH) || !defined(SMVG_TEST_WORK_DIR)
+  GTEST_SKIP() << "the example vtp_migrating_from_smsp is not built (SMVG_BUILD_EXAMPLES=OFF)";
+#else
   const std::string command = std::string("cd '") + SMVG_TEST_WORK_DIR + "' && '" + SMVG_MIGRATING_EXAMPLE + "' '" +
                               SMVG_EXAMPLE_MESH + "' > example.out";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
@@ -126,9 +127,8 @@ TEST(Migrating_from_smsp, the_rewritten_example_writes_what_smsp_computes)
     EXPECT_NEAR(length(paths[i]), distances[i], tolerance) << "vertex " << i;
     ++i;
   }
-}
-
 #endif
+}
 
 // add_source_point() and friends: SMSP's iterators, results and aliases.
 TEST(Smsp_vocabulary, sources_iterators_and_results)
@@ -331,6 +331,11 @@ TEST(Smsp_vocabulary, path_sequences_begin_and_end_as_smsp_s)
     EXPECT_NEAR(length(points(r.events)), length(points(smsp)), tolerance);
     EXPECT_NEAR(length(points(r.events)), g.distance(q), tolerance);
   }
+  // Without the windows a path cannot be traced: refused before any event.
+  g.propagate(vtp::record_windows(false));
+  Recorder r;
+  EXPECT_THROW(g.shortest_path_sequence_to_source_points(vertex_descriptor(7), r), std::logic_error);
+  EXPECT_TRUE(r.events.empty());
 }
 
 // --------------------------------------------------------------------------

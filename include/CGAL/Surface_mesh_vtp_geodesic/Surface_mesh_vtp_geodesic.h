@@ -413,6 +413,7 @@ public:
   template <class Visitor>
   Shortest_path_result shortest_path_sequence_to_source_points(const Face_location& location, Visitor& visitor) const
   {
+    field();   // throws before any event if the windows were not kept
     const Shortest_path_result r = result(distance(location), nearest_source(location));
     if(r.second == source_points_end()) return r;
     visitor(location.first, location.second);
@@ -429,6 +430,7 @@ public:
   template <class Visitor>
   Shortest_path_result shortest_path_sequence_to_source_points(vertex_descriptor v, Visitor& visitor) const
   {
+    field();
     const Shortest_path_result r = result(distance(v), nearest_source(v));
     if(r.second == source_points_end()) return r;
     visitor(v);
@@ -445,7 +447,6 @@ public:
   template <class OutputIterator>
   Shortest_path_result shortest_path_points_to_source_points(const Face_location& location, OutputIterator out) const
   {
-    field();   // a path from a vertex needs the windows too
     Point_visitor<OutputIterator> visitor{*this, out};
     return shortest_path_sequence_to_source_points(location, visitor);
   }
@@ -455,7 +456,6 @@ public:
   template <class OutputIterator>
   Shortest_path_result shortest_path_points_to_source_points(vertex_descriptor v, OutputIterator out) const
   {
-    field();
     Point_visitor<OutputIterator> visitor{*this, out};
     return shortest_path_sequence_to_source_points(v, visitor);
   }
