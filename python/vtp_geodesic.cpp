@@ -428,6 +428,7 @@ private:
     for(double b : p.barycentric) {
       if(!std::isfinite(b)) throw std::invalid_argument(prefix + "barycentric coordinates must be finite numbers");
       if(b < -tolerance) throw std::invalid_argument(prefix + "barycentric coordinates must not be negative");
+      if(b > 1 + tolerance) throw std::invalid_argument(prefix + "barycentric coordinates must not exceed 1");
       sum += b;
     }
     if(std::abs(sum - 1) > tolerance) throw std::invalid_argument(prefix + "barycentric coordinates must sum to 1");

@@ -115,7 +115,7 @@ def test_distances_match_the_command_line_tool(name, tmp_path):
         assert_distances_match(solver.distances(sources), ref, tolerance)
     # A bounded propagation: the same cut as the tool's.
     bound = 0.3 * np.max(ref[np.isfinite(ref)])
-    ref = cli_distances(path, ["--source", "0", "--max-distance", repr(bound)], tmp_path)
+    ref = cli_distances(path, ["--source", "0", "--max-distance", "%.17g" % bound], tmp_path)
     assert np.isinf(ref).any() and np.isfinite(ref).any()
     assert_distances_match(vtp_geodesic.distances(V, F, 0, max_distance=bound), ref, tolerance)
     assert_distances_match(solver.distances(0, max_distance=bound), ref, tolerance)
@@ -274,6 +274,7 @@ BAD_INPUTS = [
     (lambda: vtp_geodesic.distances(V4, F4, (4, (0.2, 0.3, 0.5))), r"source \(4, \(0.2, 0.3, 0.5\)\): face 4 is not a face index \(the mesh has 4 faces\)"),
     (lambda: vtp_geodesic.distances(V4, F4, (0, (-0.2, 0.7, 0.5))), r"source \(0, \(-0.2, 0.7, 0.5\)\): barycentric coordinates must not be negative"),
     (lambda: vtp_geodesic.distances(V4, F4, (0, (0.2, 0.3, 0.4))), r"barycentric coordinates must sum to 1"),
+    (lambda: vtp_geodesic.distances(V4, F4, (0, (1 + 1.5e-9, -0.9e-9, -0.6e-9))), r"barycentric coordinates must not exceed 1"),
     (lambda: vtp_geodesic.distances(V4, F4, (0, (float("nan"), 0.5, 0.5))), r"barycentric coordinates must be finite numbers"),
     (lambda: vtp_geodesic.distances(V4, F4, (0, ("a", 0.5, 0.5))), r"barycentric coordinates must be numbers"),
     (lambda: vtp_geodesic.distances(V4, F4, 0, max_distance=-1), r"max_distance must be None or a non-negative number, not -1"),
