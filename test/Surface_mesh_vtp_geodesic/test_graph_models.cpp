@@ -197,12 +197,13 @@ TEST(Smsp_vocabulary, sources_iterators_and_results)
   const Geodesic::Source_point_iterator s2 = g.add_source_point(vertex_descriptor(500));
   EXPECT_EQ(*s0, g.face_location(v0));
   EXPECT_EQ(*s1, l1);
+  EXPECT_EQ(*s2, g.face_location(vertex_descriptor(500)));
   g.remove_source_point(s1);
   EXPECT_EQ(g.number_of_source_points(), 2u);
   EXPECT_EQ(*g.source_points_begin(), g.face_location(v0));
   EXPECT_EQ(g.sources()[1].vertex, vertex_descriptor(500));
+  EXPECT_EQ(*s1, g.face_location(vertex_descriptor(500))) << "after a removal, an iterator points to the next source";
   EXPECT_TRUE(g.changed_since_last_build());
-  (void)s2;
   const std::vector<Location> range = random_locations(*e, 3, 5);
   const Geodesic::Source_point_iterator first = g.add_source_points(range.begin(), range.end());
   EXPECT_EQ(first - g.source_points_begin(), 2);
