@@ -13,7 +13,9 @@
 
 #include <cmath>
 #include <limits>
+#include <iostream>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -257,6 +259,151 @@ TEST(Window_trimming, the_minimum_distance_is_kept_everywhere)
     }
   }
   EXPECT_GT(trimmed, 5000);
+}
+
+// ---------------------------------------------------------------------------
+// Soundness of Rules 2 and 3 by brute force: windows built from real
+// geometry (a triangle below the output edge [0, len], sources beyond its
+// other two edges, keys measured along the boundary path origin -> apex ->
+// end), checked pairwise; every ray a check removes must cross, inside the
+// triangle, a point where the other window's kept part is shorter (Prop.
+// A.1): past that point it is not a shortest path.
+
+struct Triangle_below
+{
+  double len, tx, ty;   // the output edge from (0, 0) to (len, 0), the apex (tx, ty), ty < 0
+  double first() const { return std::hypot(tx, ty); }          // path length origin -> apex
+  double second() const { return std::hypot(len - tx, ty); }   // apex -> end
+  // The point of the boundary path at key k.
+  void at_key(double k, double& x, double& y) const
+  {
+    if(k <= first()) { x = tx * k / first(); y = ty * k / first(); return; }
+    const double t = (k - first()) / second();
+    x = tx + (len - tx) * t; y = ty * (1 - t);
+  }
+};
+
+// Where the line from (px, py) through (qx, qy) meets y = 0.
+double on_output_line(double px, double py, double qx, double qy) { return px + (qx - px) * (-py) / (qy - py); }
+
+// The key where the segment from (px, py) to (x, 0) enters the triangle, or NaN.
+double entry_key(const Triangle_below& t, double px, double py, double x)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double best = nan, best_s = -1;
+  for(int e = 0; e < 2; ++e) {
+    const double ax = e == 0 ? 0 : t.tx, ay = e == 0 ? 0 : t.ty, bx = e == 0 ? t.tx : t.len, by = e == 0 ? t.ty : 0;
+    // p + s (X - p) = a + u (b - a)
+    const double dx = x - px, dy = -py, ex = bx - ax, ey = by - ay;
+    const double den = dx * ey - dy * ex;
+    if(den == 0) continue;
+    const double s = ((ax - px) * ey - (ay - py) * ex) / den, u = ((ax - px) * dy - (ay - py) * dx) / den;
+    if(u < 0 || u > 1 || s < 0 || s > 1) continue;
+    if(s > best_s) { best_s = s; best = e == 0 ? u * t.first() : t.first() + u * t.second(); }
+  }
+  return best;
+}
+
+// A window entering through a piece of one of the two input edges from a
+// source beyond it, or nothing (false) if its rays do not all reach the output edge.
+bool random_window_in(const Triangle_below& t, std::mt19937& g, W& w, bool keys_known)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  const int edge = int(g() % 2);
+  double k0 = u(g), k1 = u(g);
+  if(k1 < k0) std::swap(k0, k1);
+  if(edge == 0) { k0 *= t.first(); k1 *= t.first(); } else { k0 = t.first() + k0 * t.second(); k1 = t.first() + k1 * t.second(); }
+  // The source: beyond the edge's line, at a random distance.
+  double ax, ay, bx, by;
+  t.at_key(edge == 0 ? 0 : t.first(), ax, ay);
+  t.at_key(edge == 0 ? t.first() : t.first() + t.second(), bx, by);
+  const double nx = by - ay, ny = ax - bx;   // the normal away from the triangle
+  const double nl = std::hypot(nx, ny), along = 2 * u(g) - 0.5, away = std::pow(10., -3 + 4 * u(g));
+  const double px = ax + along * (bx - ax) + away * nx / nl, py = ay + along * (by - ay) + away * ny / nl;
+  if(py >= 0) return false;
+  double x0, y0, x1, y1;
+  t.at_key(k0, x0, y0);
+  t.at_key(k1, x1, y1);
+  const double s0 = on_output_line(px, py, x0, y0), s1 = on_output_line(px, py, x1, y1);
+  if(!(s0 >= 0 && s0 <= t.len && s1 >= 0 && s1 <= t.len) || s0 == s1) return false;
+  // Rays from one source do not cross: the keys grow with the output parameter.
+  EXPECT_LT(s0, s1);
+  w = window(s0, s1, px, py, 2 * u(g), k0, k1);
+  if(!keys_known) { w.k0 = -inf; w.k1 = inf; w.exact0 = w.exact1 = false; }
+  return true;
+}
+
+TEST(Pairwise_check, every_removed_ray_is_dominated_where_it_crosses_the_kept_window)
+{
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0, pruned = 0;
+  while(checked < 30000) {
+    Triangle_below t;
+    t.len = 0.5 + u(g);
+    t.tx = t.len * (1.6 * u(g) - 0.3);
+    t.ty = -(0.05 + u(g));
+    W a0, b0;
+    const bool known = g() % 4 != 0;
+    if(!random_window_in(t, g, a0, known) || !random_window_in(t, g, b0, known || g() % 2)) continue;
+    if(g() % 5 == 0) {   // the same source, a near-tie in sigma: two unfoldings
+      b0 = a0;
+      b0.sigma += std::pow(10., -14 * u(g)) * (u(g) - 0.5);
+      double c0 = u(g) * t.len, c1 = u(g) * t.len;
+      if(c1 < c0) std::swap(c0, c1);
+      b0.b0 = std::max(a0.b0, c0); b0.b1 = std::min(a0.b1, c1);
+      if(!(b0.b0 < b0.b1)) continue;
+      b0.d0 = distance_to_source(b0, b0.b0); b0.d1 = distance_to_source(b0, b0.b1);
+      b0.k0 = -inf; b0.k1 = inf; b0.exact0 = b0.exact1 = false;
+    }
+    ++checked;
+    W a = a0, b = b0;
+    const Pair_outcome o = check_window_pair(a, b, margin);
+    const bool a_kept = o != Pair_outcome::first_removed, b_kept = o != Pair_outcome::second_removed;
+    ASSERT_TRUE(a_kept || b_kept);
+    // A removed ray of w0 (original) must cross a point where `other` (kept) is shorter.
+    auto dominated = [&](const W& w0, double x, const W& other, bool other_kept) {
+      if(!other_kept) return false;
+      const double key = entry_key(t, w0.px, w0.py, x);
+      double ex, ey;
+      if(std::isnan(key)) { ex = x; ey = 0; } else t.at_key(key, ex, ey);
+      std::vector<double> fractions;   // along the ray from its entry (0) to (x, 0) (1)
+      for(int i = 0; i <= 64; ++i) fractions.push_back(i / 64.);
+      for(double end : {other.b0, other.b1}) {   // where it crosses the other's boundary rays
+        const W r = window(end, end, other.px, other.py, 0, 0, 0);
+        const double f = crossing_fraction(r, end, w0, x);   // along w0's ray from its source
+        const double total = std::hypot(x - w0.px, w0.py), entry = std::hypot(ex - w0.px, ey - w0.py);
+        if(f * total >= entry) fractions.push_back((f * total - entry) / (total - entry));
+      }
+      for(double f : fractions) {
+        if(f < 0 || f > 1) continue;
+        const double yx = ex + f * (x - ex), yy = ey + f * (0 - ey);
+        const double via = w0.sigma + std::hypot(yx - w0.px, yy - w0.py);
+        if(!(other.py < yy)) continue;
+        const double out = on_output_line(other.px, other.py, yx, yy);   // the other's ray through Y ends there
+        if(!(out >= other.b0 - 1e-12 && out <= other.b1 + 1e-12)) continue;
+        if(other.sigma + std::hypot(yx - other.px, yy - other.py) < via) return true;
+      }
+      return false;
+    };
+    auto check_removed = [&](const W& w0, const W& w, bool kept, const W& other, bool other_kept, const char* name) {
+      const double hair = 1e-9 * t.len;   // rays at a cut tie there: look at those clearly inside the removed part
+      for(int i = 0; i <= 40; ++i) {
+        const double x = std::min(w0.b1, w0.b0 + (w0.b1 - w0.b0) * i / 40);
+        if(kept && x > w.b0 - hair && x < w.b1 + hair) continue;
+        ++pruned;
+        ASSERT_TRUE(dominated(w0, x, other, other_kept))
+          << "pair " << checked << ": a ray of " << name << " ending at " << x << " was removed, undominated;"
+          << " a=[" << a0.b0 << "," << a0.b1 << "] p=(" << a0.px << "," << a0.py << ") s=" << a0.sigma << " k=[" << a0.k0 << "," << a0.k1 << "]"
+          << " b=[" << b0.b0 << "," << b0.b1 << "] p=(" << b0.px << "," << b0.py << ") s=" << b0.sigma << " k=[" << b0.k0 << "," << b0.k1 << "]"
+          << " outcome " << int(o) << " kept a=[" << a.b0 << "," << a.b1 << "] b=[" << b.b0 << "," << b.b1 << "]";
+      }
+    };
+    check_removed(a0, a, a_kept, b, b_kept, "a");
+    check_removed(b0, b, b_kept, a, a_kept, "b");
+  }
+  std::cout << "checked " << checked << " pruned rays " << pruned << "\n";
+  EXPECT_GT(pruned, 10000);
 }
 
 } // namespace
