@@ -152,6 +152,31 @@ TEST_P(Not_longer_than_smsp, distances_at_most_smsp)
 INSTANTIATE_TEST_SUITE_P(Smsp_defects, Not_longer_than_smsp,
   ::testing::ValuesIn(cases_of({"oblong.off", "blade.off"})), case_name);
 
+// From below: where SMSP is longer than us, and at random vertices, our
+// distance is the length of a path on the surface (so the true distance is
+// not longer than ours).
+class Paths_prove_the_distances : public Case_test {};
+
+TEST_P(Paths_prove_the_distances, where_smsp_is_longer_and_at_random_vertices)
+{
+  SCOPED_TRACE(label());
+  CGAL::Surface_mesh_vtp_geodesic<Mesh> g(*mesh);
+  g.add_source(source);
+  g.propagate();
+  const std::vector<double> ref = smsp_distances(*mesh, source);
+  std::vector<vertex_descriptor> checked = pseudo_random_vertices(*mesh, 200, source, 5);
+  std::size_t smsp_longer = 0;
+  for(vertex_descriptor v : vertices(*mesh))
+    if(ref[std::size_t(v)] - g.distance(v) > tol) { checked.push_back(v); ++smsp_longer; }
+  for(vertex_descriptor v : checked)
+    EXPECT_TRUE(path_is_on_the_surface(g, *mesh, v, 1e-13 * bbox_diagonal(*mesh))) << "vertex " << std::size_t(v);
+  std::cout << "[ info     ] " << label() << ": " << checked.size() << " paths checked, " << smsp_longer
+            << " where SMSP is longer" << std::endl;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Paths_prove_the_distances,
+  ::testing::ValuesIn(cases_of({"oblong.off", "blade.off"})), case_name);
+
 // On oblong.off SMSP with Epick is too long at 3 vertices from vertex 0
 // (2.6e-4 relative); with Epeck it agrees with three other exact codes.  So
 // the exact-kernel SMSP is the oracle here, at the usual tolerance.

@@ -146,6 +146,7 @@ protected:
       EXPECT_LE(std::sqrt(CGAL::squared_distance(path.front(), g.point(q))), tolerance) << "query " << i;
       EXPECT_NEAR(length(path), d, 1e-12 * d + 1e-15 * bbox_diagonal(*mesh)) << "query " << i;
       for(const Point_3& p : path) EXPECT_LE(std::sqrt(tree.squared_distance(p)), tolerance) << "query " << i;
+      EXPECT_TRUE(path_is_on_the_surface(g, *mesh, q, 1e-12 * d + 1e-15 * bbox_diagonal(*mesh))) << "query " << i;
       const std::size_t s = g.nearest_source(q);
       ASSERT_LT(s, g.sources().size());
       EXPECT_LE(std::sqrt(CGAL::squared_distance(path.back(), g.point(g.sources()[s].location))), tolerance)

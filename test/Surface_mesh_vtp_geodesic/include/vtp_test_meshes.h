@@ -372,6 +372,71 @@ template <class PolygonMesh>
   return ::testing::AssertionFailure() << failures << " invariant violations:" << err.str();
 }
 
+/// Checks the shortest path from `query` (a vertex or a face location) as the
+/// visitor reports it: every two consecutive events (the query, edge
+/// crossings, vertices, the source) lie on a common face, so the path is a
+/// polyline on the surface, and its length equals the distance at the
+/// query.  Such a path proves the distance is not too short.
+template <class Geodesic, class Query>
+::testing::AssertionResult path_is_on_the_surface(const Geodesic& g, const Mesh& m, const Query& query, double tol)
+{
+  typedef Mesh::Face_index Face;
+  typedef Mesh::Halfedge_index Halfedge;
+  struct Event { Point_3 point; std::vector<Face> faces; double distance; };  // distance: NaN on edges
+  struct Recorder
+  {
+    const Geodesic& g;
+    const Mesh& m;
+    std::vector<Event> events;
+    void operator()(Halfedge h, double t)
+    {
+      Event e{g.point(h, t), {face(h, m)}, std::numeric_limits<double>::quiet_NaN()};
+      if(!is_border(opposite(h, m), m)) e.faces.push_back(face(opposite(h, m), m));
+      events.push_back(e);
+    }
+    void operator()(vertex_descriptor v)
+    {
+      Event e{m.point(v), {}, CGAL::to_double(g.distance(v))};
+      for(Face f : faces_around_target(halfedge(v, m), m)) if(f != Mesh::null_face()) e.faces.push_back(f);
+      events.push_back(e);
+    }
+    void operator()(Face f, const std::array<double, 3>& b)
+    {
+      Event e{g.point(f, b), {f}, CGAL::to_double(g.distance(typename Geodesic::Face_location(f, b)))};
+      // On an edge or at a vertex, the point also lies on the faces around.
+      Halfedge h = halfedge(f, m);
+      for(int k = 0; k < 3; ++k, h = next(h, m)) {
+        const double at_target = b[(k + 1) % 3], other = b[(k + 2) % 3];
+        if(other == 0 && !is_border(opposite(h, m), m)) e.faces.push_back(face(opposite(h, m), m));
+        if(at_target == 1)
+          for(Face g2 : faces_around_target(h, m)) if(g2 != Mesh::null_face()) e.faces.push_back(g2);
+      }
+      events.push_back(e);
+    }
+  } r{g, m, {}};
+  g.shortest_path_sequence_to_source_points(query, r);
+  const double d = CGAL::to_double(g.distance(query));
+  if(std::isinf(d)) {
+    if(!r.events.empty()) return ::testing::AssertionFailure() << "a path to an unreachable point";
+    return ::testing::AssertionSuccess();
+  }
+  if(r.events.empty()) return ::testing::AssertionFailure() << "no path, distance " << d;
+  double length = 0;
+  for(std::size_t i = 1; i < r.events.size(); ++i) {
+    const Event& a = r.events[i - 1];
+    const Event& b = r.events[i];
+    bool common = false;
+    for(Face f : a.faces) common = common || std::find(b.faces.begin(), b.faces.end(), f) != b.faces.end();
+    if(!common) return ::testing::AssertionFailure() << "events " << i - 1 << " and " << i << " share no face";
+    length += std::sqrt(CGAL::squared_distance(a.point, b.point));
+  }
+  if(!(std::abs(length - d) <= tol))
+    return ::testing::AssertionFailure() << std::setprecision(17) << "path length " << length << ", distance " << d;
+  if(!(r.events.back().distance == 0))
+    return ::testing::AssertionFailure() << "the path ends at distance " << r.events.back().distance << ", not at a source";
+  return ::testing::AssertionSuccess();
+}
+
 /// Replaces characters that gtest does not accept in parameter names.
 inline std::string sanitize_test_name(const std::string& s)
 {
