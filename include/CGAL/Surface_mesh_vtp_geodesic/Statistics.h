@@ -50,6 +50,10 @@ struct Statistics
   std::size_t vertices_popped = 0;
   /// times a source or pseudo-source emitted windows (a pseudo-source again when its distance improves)
   std::size_t pseudo_source_emissions = 0;
+  /// vertices left at `+infinity`: on no source's connected component, isolated, or not final when
+  /// `maximum_distance` or `stop_vertices` ended the propagation (vertices glued by the
+  /// `vertex_index_map` count once)
+  std::size_t unreachable_vertices = 0;
   /// seconds spent building the internal mesh (layouts, pseudo-source classification)
   double preprocessing_time_s = 0;
   /// seconds spent propagating
