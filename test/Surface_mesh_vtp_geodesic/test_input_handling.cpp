@@ -1,11 +1,15 @@
 // Inputs that are no plain manifold mesh: triangle_soup_to_surface_mesh()
 // (orientation, split non-manifold vertices, the refusals and their
 // messages), geodesics through glued vertices (vertex_index_map) against an
-// SMSP-based oracle, and Statistics::unreachable_vertices.
+// SMSP-based oracle, check_input() and Statistics::unreachable_vertices.
 
 #include "vtp_test_meshes.h"
 
+#include <CGAL/Surface_mesh_vtp_geodesic/check_input.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/triangle_soup_to_surface_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 namespace {
 
@@ -255,6 +259,72 @@ TEST(Triangle_soup, boundary_loops_touching_at_a_vertex_against_an_smsp_oracle)
   std::size_t shorter = 0;
   for(std::size_t v = 0; v < s.points.size(); ++v) shorter += d[v] < unglued[v] - 1e-9 * bbox_diagonal(m);
   EXPECT_GT(shorter, 0u);
+}
+
+TEST(Check_input, counts_components_isolated_vertices_zero_area_faces_loops_and_non_manifold_vertices)
+{
+  // A tetrahedron, a triangle, a triangle with collinear corners, a triangle
+  // with two equal corners, and an isolated vertex.
+  Soup s = pinched_tetrahedra();
+  s.points.resize(4);
+  s.triangles.resize(4);
+  const std::vector<Point_3> more = { Point_3(5, 0, 0), Point_3(6, 0, 0), Point_3(5, 1, 0),
+                                      Point_3(7, 0, 0), Point_3(8, 0, 0), Point_3(9, 0, 0),
+                                      Point_3(7, 5, 0), Point_3(7, 5, 0), Point_3(8, 6, 0), Point_3(0, 9, 9) };
+  s.points.insert(s.points.end(), more.begin(), more.end());
+  s.triangles.insert(s.triangles.end(), { {{4, 5, 6}}, {{7, 8, 9}}, {{10, 11, 12}} });
+  Mesh m;
+  const smvg::Triangle_soup_conversion c = smvg::triangle_soup_to_surface_mesh(s.points, s.triangles, m);
+  const smvg::Input_report r = smvg::check_input(m, CGAL::parameters::vertex_index_map(smvg::soup_vertex_map(c)));
+  EXPECT_EQ(r.vertices, 14u);
+  EXPECT_EQ(r.faces, 7u);
+  EXPECT_EQ(r.connected_components, 4u);
+  EXPECT_EQ(r.isolated_vertices, 1u);
+  EXPECT_EQ(r.zero_area_faces, 2u);
+  EXPECT_EQ(r.boundary_loops, 3u);
+  EXPECT_EQ(r.non_manifold_vertices, 0u);
+
+  Geodesic g(m);
+  g.add_source(vertex_descriptor(0));
+  g.propagate();
+  EXPECT_EQ(g.statistics().unreachable_vertices, 10u);
+  g.propagate(smvg::parameters::maximum_distance(0.5));
+  EXPECT_EQ(g.statistics().unreachable_vertices, 13u);
+}
+
+TEST(Check_input, glued_vertices_are_one_point_and_non_manifold)
+{
+  const Soup s = pinched_tetrahedra();
+  Mesh m;
+  const smvg::Triangle_soup_conversion c = smvg::triangle_soup_to_surface_mesh(s.points, s.triangles, m);
+  const smvg::Input_report glued = smvg::check_input(m, CGAL::parameters::vertex_index_map(smvg::soup_vertex_map(c)));
+  EXPECT_EQ(glued.vertices, 7u);
+  EXPECT_EQ(glued.connected_components, 1u);
+  EXPECT_EQ(glued.non_manifold_vertices, 1u);
+  EXPECT_EQ(glued.boundary_loops, 0u);
+  const smvg::Input_report split = smvg::check_input(m);
+  EXPECT_EQ(split.vertices, 8u);
+  EXPECT_EQ(split.connected_components, 2u);
+  EXPECT_EQ(split.non_manifold_vertices, 0u);
+}
+
+TEST(Check_input, agrees_with_cgal_on_a_mesh_of_the_data_set)
+{
+  const Soup s = read_soup(cgal_mesh_path("polygon_mesh.off"));
+  Mesh m;
+  const smvg::Triangle_soup_conversion c = smvg::triangle_soup_to_surface_mesh(s.points, s.triangles, m);
+  const smvg::Input_report r = smvg::check_input(m, CGAL::parameters::vertex_index_map(smvg::soup_vertex_map(c)));
+  std::vector<Mesh::Halfedge_index> cycles;
+  CGAL::Polygon_mesh_processing::extract_boundary_cycles(m, std::back_inserter(cycles));
+  EXPECT_EQ(r.boundary_loops, cycles.size());
+  EXPECT_EQ(r.non_manifold_vertices, c.split_vertices.size());
+  EXPECT_EQ(r.vertices, s.points.size());
+  EXPECT_EQ(r.faces, s.triangles.size());
+  // Without the gluing, CGAL's components of the split mesh are at least as many.
+  auto component = m.add_property_map<Mesh::Face_index, std::size_t>("f:component", 0).first;
+  EXPECT_GE(CGAL::Polygon_mesh_processing::connected_components(m, component), r.connected_components);
+  EXPECT_EQ(r.connected_components, 1u);
+  EXPECT_EQ(r.isolated_vertices, 0u);
 }
 
 } // namespace
