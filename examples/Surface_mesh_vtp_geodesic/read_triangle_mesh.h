@@ -1,48 +1,83 @@
 // Reading a triangle mesh for the command-line programs: the file's vertices
 // become the mesh's vertices in file order, never welded by coordinates
-// (duplicate points are distinct vertices), isolated vertices included.
+// (duplicate points are distinct vertices), isolated vertices included, and
+// face i of the mesh is the i-th face of the file.  Faces are oriented and
+// non-manifold vertices split by triangle_soup_to_surface_mesh(): the
+// copies come after the file's vertices, and `conversion.soup_vertex` glues
+// them back (the `vertex_index_map` of Surface_mesh_vtp_geodesic).
 
 #ifndef SMVG_EXAMPLE_READ_TRIANGLE_MESH_H
 #define SMVG_EXAMPLE_READ_TRIANGLE_MESH_H
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Surface_mesh.h>
+#include "read_triangle_soup.h"
 
-#include <fstream>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/triangle_soup_to_surface_mesh.h>
+
+#include <array>
+#include <new>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace Smvg_example {
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 
-// Face i of `mesh` is the i-th face of the file, and `polygons` (if given)
-// receives the file's faces: their vertex order is the file's.
-inline bool read_triangle_mesh(const std::string& path, Mesh& mesh, std::string& error,
-                               std::vector<std::vector<std::size_t> >* file_faces = nullptr)
+struct Triangle_mesh_file
 {
-  if(!std::ifstream(path)) { error = "cannot open " + path; return false; }
-  std::vector<Kernel::Point_3> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons) || points.empty()) {
-    error = "cannot read a mesh from " + path + " (OFF, OBJ, PLY or STL expected)";
+  Mesh mesh;
+  std::size_t file_vertices = 0;
+  /// the file's faces, with the file's vertex order (the mesh's may be reversed)
+  std::vector<std::array<std::size_t, 3> > file_faces;
+  CGAL::Surface_mesh_vtp_geodesics_3::Triangle_soup_conversion conversion;
+};
+
+// Reads `bytes` in `format`; throws std::invalid_argument with a one-line message.
+inline void read_triangle_mesh(std::string_view bytes, Mesh_format format, Triangle_mesh_file& file)
+{
+  Triangle_soup soup;
+  read_triangle_soup(bytes, format, soup);
+  file.conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(soup.points, soup.triangles, file.mesh);
+  file.file_vertices = soup.points.size();
+  file.file_faces.swap(soup.triangles);
+}
+
+// Reads the file at `path`, in the format of its extension; on failure,
+// returns false with a one-line message in `error`.
+inline bool read_triangle_mesh(const std::string& path, Triangle_mesh_file& file, std::string& error)
+{
+  Mesh_format format;
+  if(!mesh_format_of(path, format)) {
+    error = path + ": unknown mesh format (the file name must end in .off, .obj, .ply or .stl)";
     return false;
   }
-  for(const std::vector<std::size_t>& p : polygons) {
-    if(p.size() != 3) { error = path + " is not a triangle mesh (a face has " + std::to_string(p.size()) + " vertices)"; return false; }
-    for(std::size_t i : p)
-      if(i >= points.size()) { error = path + " has a face with a vertex index out of range"; return false; }
+  try {
+    read_triangle_mesh(read_file_bytes(path), format, file);
+    return true;
+  } catch(const std::invalid_argument& e) {
+    error = path + ": " + e.what();
+  } catch(const std::bad_alloc&) {
+    error = path + ": not enough memory to read it";
   }
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons)) {
-    error = path + " is not a manifold, consistently oriented triangle mesh";
+  return false;
+}
+
+// For the programs that compare with other methods on the mesh itself:
+// a mesh whose non-manifold vertices had to be split is refused (without
+// the gluing, its geodesics would not pass through them).
+inline bool read_triangle_mesh(const std::string& path, Mesh& mesh, std::string& error)
+{
+  Triangle_mesh_file file;
+  if(!read_triangle_mesh(path, file, error)) return false;
+  if(!file.conversion.split_vertices.empty()) {
+    error = path + ": has " + std::to_string(file.conversion.split_vertices.size()) +
+            " non-manifold vertices, which only vtp_geodesic_distances glues";
     return false;
   }
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if(file_faces) file_faces->swap(polygons);
+  mesh = std::move(file.mesh);
   return true;
 }
 

@@ -4,16 +4,20 @@
 //   vtp_geodesic_distances [MESH] [--source S]... [--max-distance D] [--target V]...
 //                          [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]
 //                          [--output FILE] [--output-ply FILE] [--stats]
+//   vtp_geodesic_distances [MESH] --check
 //
-// MESH: OFF, OBJ, PLY or STL; without it, a default mesh of CGAL's data set.
-// Faces and vertices are numbered as in the file, from 0.
+// MESH: OFF, OBJ, PLY or STL (by its extension); without it, a default mesh
+// of CGAL's data set.  Faces and vertices are numbered as in the file, from 0.
+// Faces are oriented consistently and non-manifold vertices (where several
+// fans of faces meet) are answered: geodesics pass through them.
 // --source S (repeatable; default: vertex 0):
 //     V               vertex V
 //     f:F:b0,b1,b2    the point of face F with barycentric coordinates b0, b1,
 //                     b2 on the face's vertices in file order
 //     e:H:t           the point (1-t) P + t Q of edge H = 3F+k, which runs from
 //                     the k-th vertex P of face F to the next one, Q
-// --max-distance D    stop the wavefront at radius D (farther vertices: "inf")
+// --max-distance D    stop the wavefront at radius D (farther vertices: "inf");
+//                     "inf" is no bound
 // --target V          (repeatable) print V's distance, nearest source and shortest
 //                     path; without a full-field output the propagation stops as
 //                     soon as the targets' distances are final
@@ -34,29 +38,40 @@
 //                     CGAL::Gmpfr, slow: a reference for the others); all but epick
 //                     run the default rule set, merger and wavefront
 // --stats             one JSON object of counters on standard output
+// --check             only report on the mesh, as one JSON object: components,
+//                     isolated vertices, zero-area faces, boundary loops,
+//                     non-manifold vertices, faces flipped to orient it
 // Bad input: a one-line message on standard error, a non-zero exit status,
-// and no output file.
+// and no output at all (outputs are written to temporary files and renamed
+// only when every one was written).
 
+#include "output_files.h"
 #include "read_triangle_mesh.h"
 
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Gmpfr.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/check_input.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
-#include <sstream>
+#include <memory>
+#include <new>
+#include <set>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #ifndef SMVG_DEFAULT_MESH
 #define SMVG_DEFAULT_MESH "data/elephant.off"
@@ -70,13 +85,61 @@ typedef Mesh::Face_index face_descriptor;
 typedef Mesh::Halfedge_index halfedge_descriptor;
 typedef Smvg_example::Kernel::Point_3 Point_3;
 typedef CGAL::Polygon_mesh_processing::Face_location<Mesh, double> Face_location;
+typedef Smvg_example::Checked_writer Writer;
 
 const char* const usage =
   "usage: vtp_geodesic_distances [MESH] [--source V|f:F:b0,b1,b2|e:H:t]... [--max-distance D]\n"
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
   "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3]\n"
   "         [--merge order-free|order-preserving] [--management vertex|face]\n"
-  "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--stats]\n";
+  "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--stats]\n"
+  "       vtp_geodesic_distances [MESH] --check\n";
+
+const long long max_isolines = 10000;
+
+// A message on one line: control characters are shown escaped.
+std::string one_line(const std::string& text)
+{
+  std::string r;
+  for(unsigned char c : text) {
+    if(c == '\n') r += "\\n";
+    else if(c == '\r') r += "\\r";
+    else if(c == '\t') r += "\\t";
+    else if(c < 0x20 || c == 0x7f) { char b[8]; std::snprintf(b, sizeof b, "\\x%02x", c); r += b; }
+    else r += static_cast<char>(c);
+  }
+  return r;
+}
+
+[[noreturn]] void fail(const std::string& message)
+{
+  std::cerr << "vtp_geodesic_distances: " << one_line(message) << std::endl;
+  std::exit(1);
+}
+
+// A JSON string: quotes, backslashes and control characters escaped, bytes
+// that are not UTF-8 replaced by U+FFFD (a file name need not be UTF-8).
+std::string json_string(const std::string& text)
+{
+  std::string r = "\"";
+  for(std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if(c == '"' || c == '\\') { r += '\\'; r += static_cast<char>(c); ++i; continue; }
+    if(c < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); r += b; ++i; continue; }
+    if(c < 0x80) { r += static_cast<char>(c); ++i; continue; }
+    // A well-formed UTF-8 sequence of 2 to 4 bytes (no overlong forms, surrogates or code points beyond U+10FFFF).
+    const std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    bool ok = n > 0 && i + n <= text.size();
+    for(std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+    if(ok && n >= 3) {
+      const unsigned char d = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xe0 && d < 0xa0) && !(c == 0xed && d >= 0xa0) && !(c == 0xf0 && d < 0x90) && !(c == 0xf4 && d >= 0x90);
+    }
+    if(ok) { r.append(text, i, n); i += n; }
+    else { r += "\\ufffd"; ++i; }
+  }
+  return r + "\"";
+}
 
 // A source as written on the command line, checked against the mesh later.
 struct Source_argument
@@ -84,7 +147,7 @@ struct Source_argument
   char kind = 'v';            // 'v' vertex, 'f' face point, 'e' edge point
   long long index = 0;        // vertex, face or halfedge
   std::vector<double> coordinates;
-  std::string text;
+  std::string text = "0";
 };
 
 struct Options
@@ -93,7 +156,8 @@ struct Options
   std::vector<Source_argument> sources;
   double max_distance = std::numeric_limits<double>::infinity();
   std::vector<long long> targets;
-  long long path_to = -1;
+  bool has_path_to = false;
+  long long path_to = 0;
   std::string path_output;
   long long isolines = 0;
   std::string isolines_output;
@@ -104,148 +168,210 @@ struct Options
   std::string management = "vertex";
   std::string kernel = "epick";
   bool stats = false;
+  bool check = false;
+  std::set<std::string> given;   // the options on the command line
 };
 
-[[noreturn]] void fail(const std::string& message)
+// An integer as the command line spells it: an optional '-' and decimal
+// digits, nothing else (no space, no '+', no fraction); beyond the range of
+// long long it saturates (it is out of range anyway).
+bool parse_integer(const std::string& value, long long& x)
 {
-  std::cerr << "vtp_geodesic_distances: " << message << std::endl;
-  std::exit(1);
+  const bool negative = !value.empty() && value[0] == '-';
+  const std::size_t first = negative ? 1 : 0;
+  if(value.size() == first) return false;
+  unsigned long long u = 0;
+  for(std::size_t i = first; i < value.size(); ++i) {
+    if(value[i] < '0' || value[i] > '9') return false;
+    const unsigned long long digit = static_cast<unsigned long long>(value[i] - '0');
+    u = u > (ULLONG_MAX - digit) / 10 ? ULLONG_MAX : 10 * u + digit;
+  }
+  const unsigned long long limit = static_cast<unsigned long long>(LLONG_MAX);
+  x = negative ? -static_cast<long long>((std::min)(u, limit)) : static_cast<long long>((std::min)(u, limit));
+  return true;
 }
 
-long long parse_integer(const std::string& value, const std::string& what)
+// A vertex, face or edge index: a non-negative integer (its range is checked with the mesh).
+long long parse_index(const std::string& value, const std::string& what, const char* noun)
 {
-  char* end = nullptr;
-  const long long x = std::strtoll(value.c_str(), &end, 10);
-  if(value.empty() || *end != '\0') fail(what + " takes an integer, not '" + value + "'");
+  long long x;
+  if(!parse_integer(value, x)) fail(what + " takes " + noun + ", not '" + value + "'");
+  if(x < 0) fail(what + ": " + value + " is not " + noun + " (indices are numbered from 0)");
+  if(x == LLONG_MAX) fail(what + ": " + value + " is not " + noun + " (far out of range)");
   return x;
 }
 
-double parse_number(const std::string& value, const std::string& what)
+// A number as the command line spells it: what strtod reads, the whole text,
+// no leading space, finite unless `infinity_allowed` ("inf", not an overflow).
+double parse_number(const std::string& value, const std::string& what, bool infinity_allowed = false)
 {
   char* end = nullptr;
-  const double x = std::strtod(value.c_str(), &end);
-  if(value.empty() || *end != '\0' || !std::isfinite(x)) fail(what + " takes a number, not '" + value + "'");
+  errno = 0;
+  const double x = value.empty() || std::isspace(static_cast<unsigned char>(value[0])) ? 0 : std::strtod(value.c_str(), &end);
+  const bool whole = end && end != value.c_str() && *end == '\0';
+  if(!whole || std::isnan(x) || (std::isinf(x) && (!infinity_allowed || errno == ERANGE)))
+    fail(what + " takes a " + (infinity_allowed ? "number or inf" : "finite number") + ", not '" + value + "'");
   return x;
+}
+
+// Items separated by commas, empty ones kept ("0.5,0.5,0," has four).
+std::vector<std::string> split_commas(const std::string& list)
+{
+  std::vector<std::string> items(1);
+  for(char c : list) {
+    if(c == ',') items.emplace_back();
+    else items.back() += c;
+  }
+  return items;
 }
 
 Source_argument parse_source(const std::string& value)
 {
+  const std::string syntax = "--source '" + value + "': expected V, f:F:b0,b1,b2 or e:H:t";
   Source_argument s;
   s.text = value;
   if(value.size() < 2 || value[1] != ':') {
-    s.index = parse_integer(value, "--source");
+    long long x;
+    if(!parse_integer(value, x)) fail(syntax);
+    s.index = parse_index(value, "--source", "a vertex index");
     return s;
   }
   s.kind = value[0];
-  if(s.kind != 'f' && s.kind != 'e') fail("--source '" + value + "': expected V, f:F:b0,b1,b2 or e:H:t");
+  if(s.kind != 'f' && s.kind != 'e') fail(syntax);
   const std::size_t colon = value.find(':', 2);
-  if(colon == std::string::npos) fail("--source '" + value + "': expected V, f:F:b0,b1,b2 or e:H:t");
-  s.index = parse_integer(value.substr(2, colon - 2), "--source " + value.substr(0, 2));
-  std::stringstream list(value.substr(colon + 1));
-  for(std::string item; std::getline(list, item, ',');) s.coordinates.push_back(parse_number(item, "--source " + value));
+  if(colon == std::string::npos) fail(syntax);
+  s.index = parse_index(value.substr(2, colon - 2), "--source " + value, s.kind == 'f' ? "a face index" : "an edge index");
+  for(const std::string& item : split_commas(value.substr(colon + 1)))
+    s.coordinates.push_back(parse_number(item, "--source " + value));
   const std::size_t expected = s.kind == 'f' ? 3 : 1;
   if(s.coordinates.size() != expected)
-    fail("--source '" + value + "': expected " + std::to_string(expected) + " coordinate(s)");
+    fail("--source '" + value + "': expected " + std::to_string(expected) + " coordinate(s), got " +
+         std::to_string(s.coordinates.size()));
   return s;
+}
+
+void require_one_of(const std::string& option, const std::string& value, const std::vector<std::string>& choices)
+{
+  if(std::find(choices.begin(), choices.end(), value) != choices.end()) return;
+  std::string list;
+  for(std::size_t i = 0; i < choices.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+  fail(option + " takes " + list + ", not '" + value + "'");
 }
 
 Options parse(int argc, char** argv)
 {
   Options o;
   bool mesh_given = false;
+  const std::set<std::string> valued = { "--source", "--output", "--max-distance", "--target", "--path-to",
+                                         "--path-output", "--isolines", "--isolines-output", "--output-ply",
+                                         "--rules", "--merge", "--management", "--kernel" };
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const bool takes_value = a == "--source" || a == "--output" || a == "--max-distance" || a == "--target" ||
-                             a == "--path-to" || a == "--path-output" || a == "--isolines" ||
-                             a == "--isolines-output" || a == "--output-ply" || a == "--rules" || a == "--merge" || a == "--management" ||
-                             a == "--kernel";
-    if(takes_value) {
+    const bool known = valued.count(a) || a == "--stats" || a == "--check";
+    if(known && !o.given.insert(a).second && a != "--source" && a != "--target") fail("option " + a + " is given twice");
+    if(valued.count(a)) {
       if(i + 1 >= argc) fail("option " + a + " needs a value");
       const std::string value = argv[++i];
       if(a == "--source") o.sources.push_back(parse_source(value));
       else if(a == "--output") o.output = value;
       else if(a == "--output-ply") o.output_ply = value;
+      else if(a == "--path-output") o.path_output = value;
+      else if(a == "--isolines-output") o.isolines_output = value;
       else if(a == "--rules") {
-        if(value != "vtp" && value != "chen-han" && value != "mmp" && value != "trimming" && value != "exhaustive" &&
-           value != "no-rule-1" && value != "no-rules-2-3")
-          fail("--rules takes vtp, chen-han, mmp, trimming, exhaustive, no-rule-1 or no-rules-2-3, not '" + value + "'");
+        require_one_of(a, value, { "vtp", "chen-han", "mmp", "trimming", "exhaustive", "no-rule-1", "no-rules-2-3" });
         o.rules = value;
       } else if(a == "--merge") {
-        if(value != "order-free" && value != "order-preserving")
-          fail("--merge takes order-free or order-preserving, not '" + value + "'");
+        require_one_of(a, value, { "order-free", "order-preserving" });
         o.merge = value;
       } else if(a == "--management") {
-        if(value != "vertex" && value != "face") fail("--management takes vertex or face, not '" + value + "'");
+        require_one_of(a, value, { "vertex", "face" });
         o.management = value;
       } else if(a == "--kernel") {
         if(value == "exact")
           fail("--kernel exact: exact number types cannot run this algorithm (it compares lengths that tie "
                "exactly, which CORE cannot decide beyond a few faces); --kernel mpfr is a 512-bit reference");
-        if(value != "epick" && value != "simple-cartesian" && value != "filtered" && value != "long-double" &&
-           value != "mpfr")
-          fail("--kernel takes epick, simple-cartesian, filtered, long-double or mpfr, not '" + value + "'");
+        require_one_of(a, value, { "epick", "simple-cartesian", "filtered", "long-double", "mpfr" });
         o.kernel = value;
-      }
-      else if(a == "--path-output") o.path_output = value;
-      else if(a == "--isolines-output") o.isolines_output = value;
-      else if(a == "--target") o.targets.push_back(parse_integer(value, a));
-      else if(a == "--path-to") o.path_to = parse_integer(value, a);
-      else if(a == "--isolines") {
-        o.isolines = parse_integer(value, a);
-        if(o.isolines < 1) fail("--isolines takes a positive number of levels");
+      } else if(a == "--target") {
+        o.targets.push_back(parse_index(value, a, "a vertex index"));
+      } else if(a == "--path-to") {
+        o.path_to = parse_index(value, a, "a vertex index");
+        o.has_path_to = true;
+      } else if(a == "--isolines") {
+        long long n;
+        if(!parse_integer(value, n) || n < 1 || n > max_isolines)
+          fail("--isolines takes a number of levels from 1 to " + std::to_string(max_isolines) + ", not '" + value + "'");
+        o.isolines = n;
       } else {
-        o.max_distance = parse_number(value, a);
-        if(o.max_distance < 0) fail("--max-distance takes a non-negative number, not '" + value + "'");
+        o.max_distance = parse_number(value, a, true);
+        if(!(o.max_distance >= 0)) fail("--max-distance takes a non-negative number, not '" + value + "'");
       }
     } else if(a == "--stats") {
       o.stats = true;
+    } else if(a == "--check") {
+      o.check = true;
     } else if(a == "--help" || a == "-h") {
-      std::cout << usage;
+      std::cout << usage << std::flush;
+      if(!std::cout) fail("cannot write to standard output");
       std::exit(0);
     } else if(!a.empty() && a[0] == '-') {
       fail("unknown option " + a);
     } else if(mesh_given) {
-      fail("more than one mesh given");
+      fail("more than one mesh given ('" + o.mesh + "' and '" + a + "')");
     } else {
+      if(a.empty()) fail("the mesh file name is empty");
       o.mesh = a;
       mesh_given = true;
     }
   }
+  if(o.check && o.given.size() > 1) fail("--check takes no other option, only the mesh");
   if(o.sources.empty()) o.sources.push_back(Source_argument());
-  if((o.path_to >= 0) != !o.path_output.empty()) fail("--path-to and --path-output go together");
-  if((o.isolines > 0) != !o.isolines_output.empty()) fail("--isolines and --isolines-output go together");
+  if(o.has_path_to != (o.given.count("--path-output") > 0)) fail("--path-to and --path-output go together");
+  if((o.isolines > 0) != (o.given.count("--isolines-output") > 0)) fail("--isolines and --isolines-output go together");
   if(o.kernel != "epick" && (o.rules != "vtp" || o.merge != "order-free" || o.management != "vertex"))
     fail("--kernel " + o.kernel + " runs the default rule set, merger and wavefront only");
   return o;
 }
 
 // ---------------------------------------------------------------------------
-// From command-line indices to the mesh
+// From command-line indices, in the file's numbering, to the mesh
 
 class Mesh_indices
 {
 public:
-  Mesh_indices(const Mesh& mesh, const std::vector<std::vector<std::size_t> >& file_faces)
-    : m_mesh(mesh), m_file_faces(file_faces)
-  {}
+  explicit Mesh_indices(const Smvg_example::Triangle_mesh_file& file) : m_file(file) {}
+
+  std::size_t number_of_vertices() const { return m_file.file_vertices; }
+
+  // The vertices of the file, in file order (the split copies come after them in the mesh).
+  std::vector<vertex_descriptor> file_vertices() const
+  {
+    std::vector<vertex_descriptor> r;
+    r.reserve(m_file.file_vertices);
+    for(std::size_t i = 0; i < m_file.file_vertices; ++i) r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(i)));
+    return r;
+  }
+
+  std::size_t file_vertex(vertex_descriptor v) const { return m_file.conversion.soup_vertex[std::size_t(v)]; }
 
   vertex_descriptor vertex(long long v, const std::string& what) const
   {
-    if(v < 0 || v >= static_cast<long long>(num_vertices(m_mesh)))
-      fail(what + " " + std::to_string(v) + " is not a vertex index (the mesh has " +
-           std::to_string(num_vertices(m_mesh)) + " vertices)");
+    if(v < 0 || v >= static_cast<long long>(m_file.file_vertices))
+      fail(what + ": " + std::to_string(v) + " is not a vertex index (the mesh has " +
+           std::to_string(m_file.file_vertices) + " vertices, numbered from 0)");
     return vertex_descriptor(static_cast<Mesh::size_type>(v));
   }
 
   // The location of a source argument, its coordinates checked.
   Face_location location(const Source_argument& s) const
   {
-    const long long nf = static_cast<long long>(num_faces(m_mesh));
+    const long long nf = static_cast<long long>(m_file.file_faces.size());
     const double tolerance = 1e-9;
     std::vector<double> weights;   // on the file vertices of the face
     long long f = s.index;
     if(s.kind == 'f') {
-      if(f < 0 || f >= nf) fail("--source " + s.text + ": face " + std::to_string(f) + " is not a face index (the mesh has " + std::to_string(nf) + " faces)");
+      if(f >= nf) fail("--source " + s.text + ": face " + std::to_string(f) + " is not a face index (the mesh has " + std::to_string(nf) + " faces)");
       double sum = 0;
       for(double b : s.coordinates) {
         if(b < -tolerance) fail("--source " + s.text + ": barycentric coordinates must not be negative");
@@ -254,7 +380,7 @@ public:
       if(std::abs(sum - 1) > tolerance) fail("--source " + s.text + ": barycentric coordinates must sum to 1");
       weights = s.coordinates;
     } else {
-      if(s.index < 0 || s.index >= 3 * nf) fail("--source " + s.text + ": edge " + std::to_string(s.index) + " is not an edge index (3 per face, " + std::to_string(3 * nf) + " in all)");
+      if(s.index >= 3 * nf) fail("--source " + s.text + ": edge " + std::to_string(s.index) + " is not an edge index (3 per face, " + std::to_string(3 * nf) + " in all)");
       const double t = s.coordinates[0];
       if(t < -tolerance || t > 1 + tolerance) fail("--source " + s.text + ": the edge parameter must lie in [0, 1]");
       f = s.index / 3;
@@ -262,14 +388,14 @@ public:
       weights[s.index % 3] = 1 - t;
       weights[(s.index % 3 + 1) % 3] = t;
     }
-    // Reorder the weights from the file's vertex order to the face's halfedge order.
+    // From the file's vertex order to the mesh face's halfedge order, which
+    // orientation may have reversed; a corner may be a copy of a split vertex.
     const face_descriptor fd(static_cast<Mesh::size_type>(f));
+    const std::array<std::size_t, 3>& file = m_file.file_faces[static_cast<std::size_t>(f)];
     std::array<double, 3> b{{0, 0, 0}};
     int k = 0;
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(fd, m_mesh), m_mesh)) {
-      const vertex_descriptor v = source(h, m_mesh);   // corner k of a Face_location
-      const auto& file = m_file_faces[static_cast<std::size_t>(f)];
-      const std::size_t at = std::find(file.begin(), file.end(), std::size_t(v)) - file.begin();
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(fd, m_file.mesh), m_file.mesh)) {
+      const std::size_t at = std::find(file.begin(), file.end(), file_vertex(source(h, m_file.mesh))) - file.begin();
       if(at == file.size()) fail("internal error: face " + std::to_string(f) + " differs from the file");
       b[k++] = weights[at];
     }
@@ -277,39 +403,24 @@ public:
   }
 
 private:
-  const Mesh& m_mesh;
-  const std::vector<std::vector<std::size_t> >& m_file_faces;
+  const Smvg_example::Triangle_mesh_file& m_file;
 };
 
 // ---------------------------------------------------------------------------
 // Output
 
-// Writes through a temporary file renamed at the end: no partial output.
-void write_file(const std::string& path, const std::function<void(std::FILE*)>& write)
+void write_distance(Writer& out, double d)
 {
-  const std::string tmp = path + ".partial";
-  std::FILE* out = std::fopen(tmp.c_str(), "w");
-  if(!out) fail("cannot write " + path);
-  write(out);
-  const bool ok = std::ferror(out) == 0;
-  if(std::fclose(out) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    fail("cannot write " + path);
-  }
-}
-
-void write_distance(std::FILE* out, double d)
-{
-  if(std::isinf(d)) std::fputs("inf\n", out);
-  else std::fprintf(out, "%.17g\n", d);
+  if(std::isinf(d)) out.put("inf\n");
+  else out.print("%.17g\n", d);
 }
 
 // One polyline per line: the number of points, then their coordinates.
-void write_polyline(std::FILE* out, const std::vector<Point_3>& polyline)
+void write_polyline(Writer& out, const std::vector<Point_3>& polyline)
 {
-  std::fprintf(out, "%zu", polyline.size());
-  for(const Point_3& p : polyline) std::fprintf(out, " %.17g %.17g %.17g", p.x(), p.y(), p.z());
-  std::fputc('\n', out);
+  out.print("%zu", polyline.size());
+  for(const Point_3& p : polyline) out.print(" %.17g %.17g %.17g", p.x(), p.y(), p.z());
+  out.put("\n");
 }
 
 // A blue (near) to red (far) ramp through green; grey where unreachable.
@@ -320,31 +431,6 @@ void ramp(double d, double max_distance, int rgb[3])
   rgb[0] = static_cast<int>(std::lround(255 * (std::min)(1., (std::max)(0., 2 * x - 1))));
   rgb[1] = static_cast<int>(std::lround(255 * (1 - std::abs(2 * x - 1))));
   rgb[2] = static_cast<int>(std::lround(255 * (std::min)(1., (std::max)(0., 1 - 2 * x))));
-}
-
-template <class Geodesic>
-void write_ply(std::FILE* out, const Mesh& mesh, const Geodesic& geodesic, double max_distance)
-{
-  std::fprintf(out, "ply\nformat ascii 1.0\ncomment exact geodesic distances (Surface_mesh_vtp_geodesic); "
-                    "distance and source are -1 where unreachable\n");
-  std::fprintf(out, "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\n"
-                    "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-                    "property double distance\nproperty int source\n", static_cast<std::size_t>(num_vertices(mesh)));
-  std::fprintf(out, "element face %zu\nproperty list uchar int vertex_indices\nend_header\n", static_cast<std::size_t>(num_faces(mesh)));
-  for(vertex_descriptor v : vertices(mesh)) {
-    const double d = CGAL::to_double(geodesic.distance(v));
-    const std::size_t s = geodesic.nearest_source(v);
-    int rgb[3];
-    ramp(d, max_distance, rgb);
-    const Point_3& p = mesh.point(v);
-    std::fprintf(out, "%.17g %.17g %.17g %d %d %d %.17g %lld\n", p.x(), p.y(), p.z(), rgb[0], rgb[1], rgb[2],
-                 std::isfinite(d) ? d : -1., s == std::size_t(-1) ? -1LL : static_cast<long long>(s));
-  }
-  for(face_descriptor f : faces(mesh)) {
-    std::fputs("3", out);
-    for(vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh)) std::fprintf(out, " %zu", std::size_t(v));
-    std::fputc('\n', out);
-  }
 }
 
 // Points of another kernel, back in the mesh's kernel for output.
@@ -365,13 +451,27 @@ std::vector<Point_3> path_from(const Geodesic& geodesic, vertex_descriptor v)
   return to_mesh_kernel(path);
 }
 
-// Everything but reading the mesh, for one traits class; its kernel sees the
-// mesh's points through a conversion.
+// What a run computed, in the file's numbering, for the writers.
+struct Results
+{
+  std::vector<double> distance;            // per file vertex
+  std::vector<long long> nearest_source;   // -1 where unreachable
+  double max_distance = 0;
+  std::vector<double> target_distance;
+  std::vector<long long> target_source;
+  std::vector<std::vector<Point_3> > target_paths, isolines;
+  std::vector<Point_3> path;
+  std::string stats;                       // one JSON object
+};
+
+// Everything but reading the mesh and writing, for one traits class; its
+// kernel sees the mesh's points through a conversion.
 template <class Traits>
-int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, const Mesh_indices& indices, Results& r)
 {
   typedef typename Traits::Kernel Model_kernel;
   typedef typename Traits::FT FT;
+  const Mesh& mesh = file.mesh;
   const CGAL::Cartesian_converter<Smvg_example::Kernel, Model_kernel> convert;
   const auto points = boost::make_function_property_map<vertex_descriptor>(
     [&](vertex_descriptor v) { return convert(mesh.point(v)); });
@@ -380,12 +480,15 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
   typedef typename Traits::Secondary_merge SecondaryMerge;
   typedef typename Traits::Wavefront_management Management;
   auto distance = [&](const Geodesic& g, vertex_descriptor v) { return CGAL::to_double(g.distance(v)); };
+  auto label = [](std::size_t s) { return s == std::size_t(-1) ? -1LL : static_cast<long long>(s); };
 
-  // Everything is checked before any work or output.
-  Geodesic geodesic(mesh, points, Traits());
+  // Everything is checked before any work or output.  The copies of split
+  // vertices are glued to their originals.
+  Geodesic geodesic(mesh, CGAL::parameters::vertex_point_map(points).geom_traits(Traits())
+                            .vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(file.conversion)));
   for(const Source_argument& s : options.sources) {
     try {
-      if(s.kind == 'v') geodesic.add_source(indices.vertex(s.index, "source"));
+      if(s.kind == 'v') geodesic.add_source(indices.vertex(s.index, "--source"));
       else {
         const Face_location l = indices.location(s);
         geodesic.add_source(l.first, {{FT(l.second[0]), FT(l.second[1]), FT(l.second[2])}});
@@ -395,12 +498,12 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
     }
   }
   std::vector<vertex_descriptor> targets;
-  for(long long t : options.targets) targets.push_back(indices.vertex(t, "target"));
-  const vertex_descriptor path_to = options.path_to >= 0 ? indices.vertex(options.path_to, "--path-to") : Mesh::null_vertex();
+  for(long long t : options.targets) targets.push_back(indices.vertex(t, "--target"));
+  const vertex_descriptor path_to = options.has_path_to ? indices.vertex(options.path_to, "--path-to") : Mesh::null_vertex();
 
   // Targets alone need only their own distances: stop there.  (Without
   // targets, stop_vertices is empty and the run complete anyway.)
-  const bool full_field = !options.output.empty() || !options.output_ply.empty() || options.isolines > 0 ||
+  const bool full_field = options.given.count("--output") || options.given.count("--output-ply") || options.isolines > 0 ||
                           path_to != Mesh::null_vertex();
   namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
   const bool need_windows = !targets.empty() || path_to != Mesh::null_vertex() || options.isolines > 0;
@@ -410,133 +513,206 @@ int run(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
                        .record_windows(need_windows));
   const CGAL::Surface_mesh_vtp_geodesics_3::Statistics& s = geodesic.statistics();
 
-  double max_distance = 0;
-  std::size_t unreachable = 0;
-  for(vertex_descriptor v : vertices(mesh)) {
+  for(vertex_descriptor v : indices.file_vertices()) {
     const double d = distance(geodesic, v);
-    if(std::isinf(d)) ++unreachable; else max_distance = (std::max)(max_distance, d);
+    r.distance.push_back(d);
+    r.nearest_source.push_back(label(geodesic.nearest_source(v)));
+    if(!std::isinf(d)) r.max_distance = (std::max)(r.max_distance, d);
   }
 
-  // Compute everything, then write.
-  std::vector<std::vector<Point_3> > target_paths, isolines;
-  std::vector<Point_3> path;
-  try {
-    for(vertex_descriptor t : targets) target_paths.push_back(path_from(geodesic, t));
-    if(path_to != Mesh::null_vertex()) path = path_from(geodesic, path_to);
-    if(options.isolines > 0) {
-      std::vector<FT> levels;
-      for(long long i = 1; i <= options.isolines; ++i) levels.push_back(FT(max_distance * double(i) / double(options.isolines + 1)));
-      std::vector<std::pair<FT, std::vector<typename Geodesic::Point_3> > > lines;
-      geodesic.isolines(levels, std::back_inserter(lines));
-      for(auto& l : lines) isolines.push_back(to_mesh_kernel(l.second));
-    }
-  } catch(const std::exception& e) {
-    fail(e.what());
+  for(vertex_descriptor t : targets) {
+    r.target_distance.push_back(distance(geodesic, t));
+    r.target_source.push_back(label(geodesic.nearest_source(t)));
+    r.target_paths.push_back(path_from(geodesic, t));
   }
-
-  if(!options.output.empty()) write_file(options.output, [&](std::FILE* out) {
-    for(vertex_descriptor v : vertices(mesh)) write_distance(out, distance(geodesic, v));
-  });
-  if(!options.output_ply.empty()) write_file(options.output_ply, [&](std::FILE* out) { write_ply(out, mesh, geodesic, max_distance); });
-  if(path_to != Mesh::null_vertex()) write_file(options.path_output, [&](std::FILE* out) { if(!path.empty()) write_polyline(out, path); });
-  if(options.isolines > 0) write_file(options.isolines_output, [&](std::FILE* out) {
-    for(const std::vector<Point_3>& l : isolines) write_polyline(out, l);
-  });
-
-  const bool anything_else = options.stats || !targets.empty() || !options.output_ply.empty() ||
-                             path_to != Mesh::null_vertex() || options.isolines > 0;
-  if(options.output.empty() && !anything_else)
-    for(vertex_descriptor v : vertices(mesh)) write_distance(stdout, distance(geodesic, v));
-
-  for(std::size_t i = 0; i < targets.size(); ++i) {
-    const double d = distance(geodesic, targets[i]);
-    const std::size_t src = geodesic.nearest_source(targets[i]);
-    std::printf("target %lld distance %.17g source %lld path ", options.targets[i], d,
-                src == std::size_t(-1) ? -1LL : static_cast<long long>(src));
-    write_polyline(stdout, target_paths[i]);
+  if(path_to != Mesh::null_vertex()) r.path = path_from(geodesic, path_to);
+  if(options.isolines > 0) {
+    std::vector<FT> levels;
+    for(long long i = 1; i <= options.isolines; ++i) levels.push_back(FT(r.max_distance * double(i) / double(options.isolines + 1)));
+    std::vector<std::pair<FT, std::vector<typename Geodesic::Point_3> > > lines;
+    geodesic.isolines(levels, std::back_inserter(lines));
+    for(auto& l : lines) r.isolines.push_back(to_mesh_kernel(l.second));
   }
 
   if(options.stats) {
-    std::printf("{\"mesh\": \"%s\", \"kernel\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"management\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
-                "\"stopped_at_targets\": %s, "
-                "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"propagation_s\": %.6f, "
-                "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
-                "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
-                "\"pruned_one_angle_one_split\": %zu, \"pruned_edge_trimming\": %zu, "
-                "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
-                "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
-                options.mesh.c_str(), options.kernel.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(), static_cast<std::size_t>(num_vertices(mesh)),
-                static_cast<std::size_t>(num_faces(mesh)), geodesic.sources().size(), targets.size(),
-                full_field || targets.empty() ? "false" : "true",
-                s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
-                s.windows_propagated, s.peak_live_windows, s.recorded_windows, s.vertices_popped,
-                s.pruned_rule_1, s.pruned_rule_2, s.pruned_rule_3, s.pruned_one_angle_one_split,
-                s.pruned_edge_trimming, s.pruned_vertex_check,
-                s.pseudo_source_emissions, unreachable, max_distance, geodesic.memory_bytes());
+    char buffer[2048];
+    std::snprintf(buffer, sizeof buffer,
+                  ", \"kernel\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"management\": \"%s\", \"vertices\": %zu, \"faces\": %zu, \"sources\": %zu, \"targets\": %zu, "
+                  "\"stopped_at_targets\": %s, "
+                  "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"propagation_s\": %.6f, "
+                  "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
+                  "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
+                  "\"pruned_one_angle_one_split\": %zu, \"pruned_edge_trimming\": %zu, "
+                  "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
+                  "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
+                  options.kernel.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(),
+                  indices.number_of_vertices(), file.file_faces.size(), geodesic.sources().size(), targets.size(),
+                  full_field || targets.empty() ? "false" : "true",
+                  s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
+                  s.windows_propagated, s.peak_live_windows, s.recorded_windows, s.vertices_popped,
+                  s.pruned_rule_1, s.pruned_rule_2, s.pruned_rule_3, s.pruned_one_angle_one_split,
+                  s.pruned_edge_trimming, s.pruned_vertex_check,
+                  s.pseudo_source_emissions, s.unreachable_vertices, r.max_distance, geodesic.memory_bytes());
+    r.stats = "{\"mesh\": " + json_string(options.mesh) + buffer;
   }
-  return 0;
+}
+
+// The file's vertices, and its faces in the mesh's (consistent) orientation.
+void write_ply(Writer& out, const Mesh& mesh, const Mesh_indices& indices, const Results& r)
+{
+  out.put("ply\nformat ascii 1.0\ncomment exact geodesic distances (Surface_mesh_vtp_geodesic); "
+          "distance and source are -1 where unreachable\n");
+  out.print("element vertex %zu\nproperty double x\nproperty double y\nproperty double z\n"
+            "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+            "property double distance\nproperty int source\n", indices.number_of_vertices());
+  out.print("element face %zu\nproperty list uchar int vertex_indices\nend_header\n", static_cast<std::size_t>(num_faces(mesh)));
+  for(vertex_descriptor v : indices.file_vertices()) {
+    const double d = r.distance[std::size_t(v)];
+    int rgb[3];
+    ramp(d, r.max_distance, rgb);
+    const Point_3& p = mesh.point(v);
+    out.print("%.17g %.17g %.17g %d %d %d %.17g %lld\n", p.x(), p.y(), p.z(), rgb[0], rgb[1], rgb[2],
+              std::isfinite(d) ? d : -1., r.nearest_source[std::size_t(v)]);
+  }
+  for(face_descriptor f : faces(mesh)) {
+    out.put("3");
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh)) out.print(" %zu", indices.file_vertex(v));
+    out.put("\n");
+  }
 }
 
 namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3;
+typedef void (*Run)(const Options&, const Smvg_example::Triangle_mesh_file&, const Mesh_indices&, Results&);
 
 template <class PruningRules, class SecondaryMerge, class Management>
-int run_epick(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+Run epick_run()
 {
-  return run<CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules, SecondaryMerge, Management> >(
-    options, mesh, indices);
+  return &run<CGAL::Surface_mesh_vtp_geodesic_traits<Smvg_example::Kernel, PruningRules, SecondaryMerge, Management> >;
 }
 
 template <class PruningRules, class SecondaryMerge>
-int run_with_management(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+Run run_with_management(const Options& options)
 {
-  if(options.management == "face") return run_epick<PruningRules, SecondaryMerge, vtp::Face_sorted_management>(options, mesh, indices);
-  return run_epick<PruningRules, SecondaryMerge, vtp::Vertex_sorted_management>(options, mesh, indices);
+  if(options.management == "face") return epick_run<PruningRules, SecondaryMerge, vtp::Face_sorted_management>();
+  return epick_run<PruningRules, SecondaryMerge, vtp::Vertex_sorted_management>();
 }
 
 template <class PruningRules>
-int run_with_merge(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+Run run_with_merge(const Options& options)
 {
-  if(options.merge == "order-preserving") return run_with_management<PruningRules, vtp::Order_preserving_merge>(options, mesh, indices);
-  return run_with_management<PruningRules, vtp::Order_free_merge>(options, mesh, indices);
+  if(options.merge == "order-preserving") return run_with_management<PruningRules, vtp::Order_preserving_merge>(options);
+  return run_with_management<PruningRules, vtp::Order_free_merge>(options);
 }
 
-int run_with_rules(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+Run run_with_rules(const Options& options)
 {
-  if(options.rules == "chen-han") return run_with_merge<vtp::Chen_han_pruning>(options, mesh, indices);
-  if(options.rules == "mmp") return run_with_merge<vtp::Mmp_trimming>(options, mesh, indices);
-  if(options.rules == "trimming") return run_with_merge<vtp::Vtp_trimming>(options, mesh, indices);
-  if(options.rules == "exhaustive") return run_with_merge<vtp::Exhaustive_pruning>(options, mesh, indices);
-  if(options.rules == "no-rule-1") return run_with_merge<vtp::Without_rule_1_pruning>(options, mesh, indices);
-  if(options.rules == "no-rules-2-3") return run_with_merge<vtp::Without_rules_2_3_pruning>(options, mesh, indices);
-  return run_with_merge<vtp::Vtp_pruning>(options, mesh, indices);
+  if(options.rules == "chen-han") return run_with_merge<vtp::Chen_han_pruning>(options);
+  if(options.rules == "mmp") return run_with_merge<vtp::Mmp_trimming>(options);
+  if(options.rules == "trimming") return run_with_merge<vtp::Vtp_trimming>(options);
+  if(options.rules == "exhaustive") return run_with_merge<vtp::Exhaustive_pruning>(options);
+  if(options.rules == "no-rule-1") return run_with_merge<vtp::Without_rule_1_pruning>(options);
+  if(options.rules == "no-rules-2-3") return run_with_merge<vtp::Without_rules_2_3_pruning>(options);
+  return run_with_merge<vtp::Vtp_pruning>(options);
 }
 
-int run_with_kernel(const Options& options, const Mesh& mesh, const Mesh_indices& indices)
+// The run of the chosen traits.
+Run run_of(const Options& options)
 {
-  if(options.kernel == "simple-cartesian")
-    return run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<double> > >(options, mesh, indices);
-  if(options.kernel == "filtered")
-    return run<CGAL::Surface_mesh_vtp_geodesic_filtered_traits<Smvg_example::Kernel> >(options, mesh, indices);
+  if(options.kernel == "simple-cartesian") return &run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<double> > >;
+  if(options.kernel == "filtered") return &run<CGAL::Surface_mesh_vtp_geodesic_filtered_traits<Smvg_example::Kernel> >;
   if(options.kernel == "long-double")
-    return run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<long double> > >(options, mesh, indices);
+    return &run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<long double> > >;
   if(options.kernel == "mpfr") {
     CGAL::Gmpfr::set_default_precision(512);   // what a Gmpfr made from a double holds anyway
-    return run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<CGAL::Gmpfr> > >(options, mesh, indices);
+    return &run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<CGAL::Gmpfr> > >;
   }
-  return run_with_rules(options, mesh, indices);
+  return run_with_rules(options);
+}
+
+// The --check report: the library's, and what reading did to the soup.
+std::string check_report(const Options& options, const Smvg_example::Triangle_mesh_file& file)
+{
+  const vtp::Input_report report = vtp::check_input(
+    file.mesh, CGAL::parameters::vertex_index_map(vtp::soup_vertex_map(file.conversion)));
+  char buffer[1024];
+  std::snprintf(buffer, sizeof buffer,
+                ", \"vertices\": %zu, \"faces\": %zu, \"connected_components\": %zu, \"isolated_vertices\": %zu, "
+                "\"zero_area_faces\": %zu, \"boundary_loops\": %zu, \"non_manifold_vertices\": %zu, "
+                "\"flipped_faces\": %zu, \"split_vertices\": %zu}\n",
+                report.vertices, report.faces, report.connected_components, report.isolated_vertices,
+                report.zero_area_faces, report.boundary_loops, report.non_manifold_vertices,
+                file.conversion.flipped_faces.size(), file.conversion.split_vertices.size());
+  return "{\"mesh\": " + json_string(options.mesh) + buffer;
+}
+
+// A closed standard stream would hand its descriptor to the next file opened
+// (an output's temporary file would then receive what is printed): keep it
+// taken by /dev/null, and report whether standard output was closed.
+bool standard_output_was_closed()
+{
+  bool closed = false;
+  for(int fd = 0; fd <= 2; ++fd)
+    if(::fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+      const int null = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+      if(null != fd) std::abort();   // the lowest free descriptor is fd
+      closed = closed || fd == 1;
+    }
+  return closed;
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
+  const bool stdout_closed = standard_output_was_closed();
   const Options options = parse(argc, argv);
 
-  Mesh mesh;
-  std::vector<std::vector<std::size_t> > file_faces;
-  std::string error;
-  if(!Smvg_example::read_triangle_mesh(options.mesh, mesh, error, &file_faces)) fail(error);
-  const Mesh_indices indices(mesh, file_faces);
+  // Every output is declared, and checked, before any work.
+  Smvg_example::Triangle_mesh_file file;
+  const Mesh_indices indices(file);
+  Results r;
+  Smvg_example::Output_files outputs;
+  try {
+    outputs.protect(options.mesh);
+    if(options.given.count("--output"))
+      outputs.add("--output", options.output, [&](Writer& out) { for(double d : r.distance) write_distance(out, d); });
+    if(options.given.count("--output-ply"))
+      outputs.add("--output-ply", options.output_ply, [&](Writer& out) { write_ply(out, file.mesh, indices, r); });
+    if(options.has_path_to)
+      outputs.add("--path-output", options.path_output, [&](Writer& out) { if(!r.path.empty()) write_polyline(out, r.path); });
+    if(options.isolines > 0)
+      outputs.add("--isolines-output", options.isolines_output,
+                  [&](Writer& out) { for(const std::vector<Point_3>& l : r.isolines) write_polyline(out, l); });
+  } catch(const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  const bool distances_on_stdout = !options.given.count("--output") && !options.given.count("--output-ply") &&
+                                   !options.check && !options.stats && options.targets.empty() && !options.has_path_to &&
+                                   options.isolines == 0;
+  if(distances_on_stdout) outputs.add_standard_output([&](Writer& out) { for(double d : r.distance) write_distance(out, d); });
+  if(!options.targets.empty())
+    outputs.add_standard_output([&](Writer& out) {
+      for(std::size_t i = 0; i < options.targets.size(); ++i) {
+        out.print("target %lld distance %.17g source %lld path ", options.targets[i], r.target_distance[i], r.target_source[i]);
+        write_polyline(out, r.target_paths[i]);
+      }
+    });
+  if(options.stats || options.check) outputs.add_standard_output([&](Writer& out) { out.put(r.stats.c_str()); });
+  if(stdout_closed && (distances_on_stdout || !options.targets.empty() || options.stats || options.check))
+    fail("standard output is closed");
 
-  return run_with_kernel(options, mesh, indices);
+  std::string error;
+  if(!Smvg_example::read_triangle_mesh(options.mesh, file, error)) fail(error);
+  try {
+    if(options.check) r.stats = check_report(options, file);
+    else run_of(options)(options, file, indices, r);
+    outputs.commit();
+  } catch(const Smvg_example::Write_error& e) {
+    fail(e.what());
+  } catch(const std::bad_alloc&) {
+    fail("not enough memory");
+  } catch(const std::exception& e) {
+    fail(e.what());
+  }
+  return 0;
 }

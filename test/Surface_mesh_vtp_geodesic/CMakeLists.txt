@@ -46,16 +46,31 @@ set_tests_properties(exact_kernel_is_refused PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "the traits' FT must be a floating-point type with a square root")
 
 # The command-line tool: bad input must give one line on stderr, a non-zero
-# exit and no output file; a good run one distance per vertex.
+# exit and no output at all; hostile files a quick refusal; a good run one
+# distance per vertex.  compare_distances compares distance files numerically.
 if(TARGET vtp_geodesic_distances)
-  foreach(case missing_file non_triangle non_manifold source_out_of_range source_negative
-                 face_out_of_range barycentric_negative barycentric_sum edge_out_of_range
-                 edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output
-                 good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets
-                 rules_unknown good_run_rule_sets kernel_unknown good_run_kernels)
+  add_executable(compare_distances compare_distances.cpp)
+  set(SMVG_REFUSED_INPUTS moebius degenerate_face off_faces_2e9 off_faces_2e8 off_vertices_1e19 off_index_overflow
+      off_index_fraction off_index_negative off_index_out_of_range off_nan off_inf off_coordinate_overflow off_binary
+      off_truncated off_trailing off_counts_fraction off_no_header ply_faces_2e9 ply_binary_vertices_4e9 ply_binary_nan
+      ply_binary_list_huge ply_binary_index_out_of_range ply_binary_index_negative ply_index_fraction ply_index_overflow
+      ply_binary_trailing stl_binary_count_2e9 stl_binary_nan stl_ascii_inf obj_index_overflow obj_index_fraction
+      obj_index_zero obj_index_out_of_range obj_nan)
+  set(SMVG_CLI_CASES missing_file non_triangle non_manifold source_out_of_range source_negative
+                     face_out_of_range barycentric_negative barycentric_sum edge_out_of_range
+                     edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output
+                     option_values max_distance_inf output_is_input output_twice all_or_nothing standard_output
+                     stats_json answer_non_manifold_vertices answer_flipped_face answer_formats answer_components
+                     good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets
+                     rules_unknown good_run_rule_sets kernel_unknown good_run_kernels)
+  foreach(input ${SMVG_REFUSED_INPUTS})
+    list(APPEND SMVG_CLI_CASES refuse_${input})
+  endforeach()
+  foreach(case ${SMVG_CLI_CASES})
     add_test(NAME cli_${case}
       COMMAND ${CMAKE_COMMAND}
         -DTOOL=$<TARGET_FILE:vtp_geodesic_distances>
+        -DCOMPARE=$<TARGET_FILE:compare_distances>
         -DCASE=${case}
         -DDATA_DIR=${SMVG_TEST_DATA_DIR}
         -DMESHES_DIR=${SMVG_CGAL_MESHES_DIR}
