@@ -50,10 +50,24 @@ namespace soup_io {
 
 inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 
+// A token of the file in a message: at most 40 bytes, control bytes escaped
+// (a NUL would end the message's C string, a newline split it).
 inline std::string quoted(std::string_view token)
 {
   const std::size_t shown = 40;   // a hostile token may be long
-  return "'" + std::string(token.substr(0, shown)) + (token.size() > shown ? "...'" : "'");
+  std::string r = "'";
+  for(char c : token.substr(0, shown)) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if(u < 0x20 || u == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      r += "\\x";
+      r += hex[u >> 4];
+      r += hex[u & 15];
+    } else {
+      r += c;
+    }
+  }
+  return r + (token.size() > shown ? "...'" : "'");
 }
 
 // A plain non-negative decimal integer; `value` saturates at SIZE_MAX.
@@ -586,7 +600,7 @@ inline void read_ply(std::string_view bytes, Triangle_soup& soup)
     for(const Ply_property& p : e.properties) element_bytes += format == 0 ? 2 : ply_size(p.count_type ? p.count_type : p.type);
     if(element_bytes == 0) continue;
     if(e.count > (body.size() + 1) / element_bytes || needed + e.count * element_bytes > body.size() + 1)
-      refuse("the PLY header claims " + std::to_string(e.count) + " " + e.name +
+      refuse("the PLY header claims " + std::to_string(e.count) + " " + soup_io::quoted(e.name) +
              " elements, more than a file of " + std::to_string(bytes.size()) + " bytes can hold");
     needed += e.count * element_bytes;
   }
@@ -597,7 +611,7 @@ inline void read_ply(std::string_view bytes, Triangle_soup& soup)
     if(e.properties.empty()) continue;   // nothing to read, however many
     const bool is_vertex = &e == vertex, is_face = &e == face;
     for(std::size_t i = 0; i < e.count; ++i) {
-      const std::string what = e.name + " " + std::to_string(i);
+      const std::string what = (is_vertex || is_face ? e.name : "element " + soup_io::quoted(e.name)) + " " + std::to_string(i);
       double xyz[3] = { 0, 0, 0 };
       std::array<std::size_t, 3> triangle = {{ 0, 0, 0 }};
       bool has_triangle = false;

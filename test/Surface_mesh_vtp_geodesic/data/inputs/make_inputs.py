@@ -116,6 +116,7 @@ write("ply_binary_index_negative.ply", ply_binary(TET_POINTS, [(0, 1, 2), (0, 3,
 write("ply_index_fraction.ply", open("tetrahedron_ascii.ply").read().replace("3 0 3 1\n", "3 0 3.7 1\n"))
 write("ply_index_overflow.ply", open("tetrahedron_ascii.ply").read().replace("3 0 3 1\n", "3 0 18446744073709551616 1\n"))
 write("ply_binary_trailing.ply", ply_binary(TET_POINTS, TET_FACES) + b"\0\0\0\0")
+write("ply_nul_element_name.ply", b"ply\nformat ascii 1.0\nelement \0bad 2000000000\nproperty float x\nend_header\n")
 write("stl_binary_count_2e9.stl", stl_binary(TET_POINTS, TET_FACES, count=2000000000))
 write("stl_binary_nan.stl", stl_binary([TET_POINTS[0], (float("nan"), 1, -1)] + TET_POINTS[2:], TET_FACES))
 write("stl_ascii_inf.stl", stl_ascii(TET_POINTS, TET_FACES, lambda x: "inf" if x == -1 else "%r" % float(x)))
