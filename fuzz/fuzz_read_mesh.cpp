@@ -1,0 +1,108 @@
+// libFuzzer target: arbitrary bytes through the tool's mesh reading, in each
+// of its formats.  A refusal must be a std::invalid_argument with a one-line
+// message; a mesh that is read must be a valid Surface_mesh holding the
+// file's faces, and a propagation from vertex 0 with recorded windows must
+// give 0 there and a shortest path whose length is the distance (except on
+// the meshes of known engine issues, see known_engine_issues.h).
+
+#include "known_engine_issues.h"
+#include "read_triangle_mesh.h"
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh_vtp_geodesic.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+typedef Smvg_example::Mesh Mesh;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef Smvg_example::Kernel::Point_3 Point_3;
+
+[[noreturn]] void failure(const char* what)
+{
+  std::fprintf(stderr, "fuzz_read_mesh: %s\n", what);
+  std::abort();
+}
+
+void check_mesh(const Smvg_example::Triangle_mesh_file& file)
+{
+  const Mesh& mesh = file.mesh;
+  if(!mesh.is_valid(false)) failure("the mesh is not valid");
+  if(num_faces(mesh) != file.file_faces.size()) failure("faces were lost");
+  if(file.conversion.soup_vertex.size() != num_vertices(mesh)) failure("soup_vertex does not number every vertex");
+  // The mesh's faces, as a soup, are a polygon mesh, and its faces the file's up to orientation.
+  std::vector<std::vector<std::size_t> > faces;
+  std::size_t f = 0;
+  for(Mesh::Face_index fd : CGAL::faces(mesh)) {
+    faces.emplace_back();
+    std::vector<std::size_t> soup;
+    for(vertex_descriptor v : vertices_around_face(halfedge(fd, mesh), mesh)) {
+      faces.back().push_back(std::size_t(v));
+      soup.push_back(file.conversion.soup_vertex[std::size_t(v)]);
+    }
+    std::vector<std::size_t> expected(file.file_faces[f].begin(), file.file_faces[f].end());
+    std::sort(soup.begin(), soup.end());
+    std::sort(expected.begin(), expected.end());
+    if(soup != expected) failure("a face differs from the file's");
+    ++f;
+  }
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(faces)) failure("the mesh's faces are no polygon mesh");
+}
+
+void propagate(const Smvg_example::Triangle_mesh_file& file)
+{
+  const Mesh& mesh = file.mesh;
+  if(const char* issue = smvg_fuzz::known_engine_issue(mesh)) {
+    smvg_fuzz::report_skip(issue);
+    return;
+  }
+  CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(
+    mesh, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(file.conversion)));
+  geodesic.add_source(vertex_descriptor(0));
+  geodesic.propagate();
+  if(geodesic.distance(vertex_descriptor(0)) != 0) failure("the source is not at distance 0");
+  const vertex_descriptor last(static_cast<Mesh::size_type>(file.file_vertices - 1));
+  const double d = geodesic.distance(last);
+  std::vector<Point_3> path;
+  geodesic.shortest_path_points_to_source_points(last, std::back_inserter(path));
+  if(std::isinf(d)) {
+    if(!path.empty()) failure("a path to an unreachable vertex");
+    return;
+  }
+  if(path.empty()) failure("no path to a reachable vertex");
+  double length = 0, extent = 0;
+  for(std::size_t i = 1; i < path.size(); ++i) length += std::sqrt(CGAL::squared_distance(path[i - 1], path[i]));
+  for(vertex_descriptor v : vertices(mesh)) extent = (std::max)(extent, std::sqrt(CGAL::squared_distance(mesh.point(v), path.back())));
+  if(!(std::abs(length - d) <= 1e-9 * (d + extent))) {
+    std::fprintf(stderr, "fuzz_read_mesh: path length %.17g, distance %.17g\n", length, d);
+    failure("the path's length is not the distance");
+  }
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  for(Smvg_example::Mesh_format format : { Smvg_example::Mesh_format::off, Smvg_example::Mesh_format::obj,
+                                           Smvg_example::Mesh_format::ply, Smvg_example::Mesh_format::stl }) {
+    Smvg_example::Triangle_mesh_file file;
+    try {
+      Smvg_example::read_triangle_mesh(bytes, format, file);
+    } catch(const std::invalid_argument& e) {
+      const std::string_view message(e.what());
+      if(message.empty() || message.find('\n') != std::string_view::npos) failure("a refusal is not one line");
+      continue;
+    }
+    check_mesh(file);
+    propagate(file);
+  }
+  return 0;
+}
