@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# CI: the unit tests under AddressSanitizer and UndefinedBehaviorSanitizer, in
+# a build of their own (build-asan): Debug at -O1, every sanitizer report
+# fatal, CGAL's own assertions off (CGAL_NDEBUG: CGAL 5.5's
+# Surface_mesh_shortest_path, the tests' oracle, asserts on inputs it answers).
+#
+# The slowest SMSP comparisons (refined_elephant.off, the Smsp_defects cases,
+# the Gmpfr runs: 55 % of the test time under the sanitizers, and numerics
+# the Release job checks already) are left out unless SMVG_SANITIZE_ALL=1.
+# Measured on 2 shared cores: cold build 20 min (warm ccache: 11 s), tests
+# 3.6 min (all of them: 9.2 min).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE \
+  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -DCGAL_NDEBUG -O1" \
+  >/dev/null
+# The programs and tests of the unit label only (not the extended sweep, the benchmark or the examples).
+cmake --build build-asan -j2 --target vtp_geodesic_distances compare_distances test_against_smsp \
+  test_analytic_metamorphic test_surface_queries test_rule_sets test_pruning_cases test_kernels test_input_handling
+cd build-asan
+exclude=(-E "refined_elephant|Smsp_defects|High_precision")
+if [ "${SMVG_SANITIZE_ALL:-0}" = 1 ]; then exclude=(); fi
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest -L unit "${exclude[@]}" --output-on-failure -j2
