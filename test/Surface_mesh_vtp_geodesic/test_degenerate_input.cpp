@@ -7,6 +7,7 @@
 
 #include "vtp_test_meshes.h"
 
+#include <CGAL/Surface_mesh_vtp_geodesic/triangle_soup_to_surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 using namespace vtp_test;
@@ -443,6 +444,73 @@ Field_sample sample(const Mesh& m, double factor)
   for(vertex_descriptor v : vertices(m))
     if(std::isfinite(g.distance(v))) r.bounded_max = std::max(r.bounded_max, g.distance(v));
   return r;
+}
+
+// Glued copies of a pinch vertex and distinct vertices at one point (a
+// zero-length edge of a zero-area face): the path walks from one to the
+// other and on, and never into the dead end beyond (it threw before).
+TEST(Non_manifold_vertices, paths_through_pinches_and_zero_length_edges)
+{
+  const std::vector<Point_3> points = {Point_3(1, 1, 1), Point_3(1, -1, -1), Point_3(-1, 0, -1), Point_3(-1, -1, 0),
+                                       Point_3(-1, 0, 0), Point_3(0, 0, 0), Point_3(0, 0, 0), Point_3(0, 0, -1)};
+  // Vertices 0 and 5 are pinches; 5 and 6 are at one point, joined by an edge of face 3 (zero area).
+  const std::vector<std::array<std::size_t, 3> > triangles = {{{0, 1, 2}}, {{0, 3, 1}}, {{0, 4, 5}}, {{5, 6, 7}}};
+  Mesh m;
+  const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
+  ASSERT_FALSE(conversion.split_vertices.empty());
+  Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
+  g.add_source(Soup::vd(0));
+  g.propagate();
+  const double sqrt3 = std::sqrt(3.);
+  EXPECT_DOUBLE_EQ(g.distance(Soup::vd(5)), sqrt3);
+  EXPECT_DOUBLE_EQ(g.distance(Soup::vd(6)), sqrt3);
+  EXPECT_DOUBLE_EQ(g.distance(Soup::vd(7)), sqrt3 + 1);
+  for(vertex_descriptor v : vertices(m)) {
+    std::vector<Point_3> path;
+    ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << "vertex " << std::size_t(v);
+    ASSERT_FALSE(path.empty());
+    double length = 0;
+    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    EXPECT_NEAR(length, g.distance(v), 1e-14) << "vertex " << std::size_t(v);
+    EXPECT_EQ(path.front(), m.point(v));
+    EXPECT_EQ(path.back(), points[0]);
+  }
+}
+
+// Found by fuzz_read_mesh: vertices 6 and 10 at one point, joined by two
+// zero-area faces; vertex 6 also lies inside an edge of face 4, a corner of
+// which is vertex 10.  The step from 10 to 6 there is a rounding error long
+// and tied with the true one, to the source: taken, it led the path away
+// (35.1147 long for a distance of 35.0754).
+TEST(Zero_area_faces, paths_through_coincident_vertices_found_by_fuzzing)
+{
+  Soup s;
+  s.points = {Point_3(42.955100000020003, 34.579099994907004, 10.841098785),
+              Point_3(43.258897859809998, 34.808495441829997, 10.833141261530001),
+              Point_3(43.011157279560003, 68.692079874719994, 10.836392459340001),
+              Point_3(43.0896664833, 54.624109919710001, 10.817997400019999),
+              Point_3(43.048813420400002, 34.48220500395, 10.816795812960001),
+              Point_3(42.755100000002003, 34.691039937355001, 10.83639245),
+              Point_3(43.258897859809998, 3.4808945441829997, 10.833141263530001),
+              Point_3(46.011157206750902, 0.39462079874709999, 10.836392459240001),
+              Point_3(43.0896664833, 3420461.9919710001, 10001),
+              Point_3(42.955100000002005, 5.5790999997400021, 10.841098785),
+              Point_3(43.258897859809998, 3.4808945441829997, 10.833141263530001),
+              Point_3(43.011157206750902, 7, 9)};
+  s.triangles = {{{4, 1, 6}}, {{6, 2, 3}}, {{5, 8, 6}}, {{10, 4, 6}}, {{11, 10, 7}},
+                 {{10, 0, 4}}, {{6, 8, 7}}, {{10, 6, 7}}, {{10, 11, 9}}, {{3, 5, 6}}};
+  const Mesh m = s.mesh();
+  Geodesic g(m);
+  g.add_source(Soup::vd(0));
+  g.propagate();
+  EXPECT_DOUBLE_EQ(g.distance(Soup::vd(10)), euclid(s.points[0], s.points[10]));
+  for(vertex_descriptor v : vertices(m)) {
+    std::vector<Point_3> path;
+    ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << "vertex " << std::size_t(v);
+    double length = 0;
+    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    EXPECT_NEAR(length, g.distance(v), 1e-12 * g.distance(v)) << "vertex " << std::size_t(v);
+  }
 }
 
 TEST(Scale, power_of_two_scales_give_bit_identical_distances)

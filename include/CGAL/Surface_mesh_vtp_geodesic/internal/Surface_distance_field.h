@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <limits>
 #include <tuple>
 #include <vector>
@@ -53,6 +54,7 @@ struct Distance_witness
   FT value = internal::infinity<FT>();
   Index halfedge = null_index;   // window: the halfedge it entered through
   Index vertex = null_index;     // vertex: the corner of the face, or a vertex inside one of its edges
+  bool zero_step = false;        // vertex: at the same point (a zero-length edge, a pinch's copy, up to rounding)
   FT crossing = FT(0);           // window: where the path crosses that halfedge, from its origin
   Index source = null_index;     // the source the path comes from
   std::array<FT, 3> source_barycentric{};   // kind == source: the source point in the face
@@ -68,7 +70,8 @@ class Surface_distance_field
 public:
   Surface_distance_field(const Mesh& mesh, const Propagation_result<FT>& result,
                          const std::vector<Point_source<FT> >& sources)
-    : m_mesh(mesh), m_result(result), m_is_vertex_source(mesh.number_of_vertices, 0)
+    : m_mesh(mesh), m_result(result), m_is_vertex_source(mesh.number_of_vertices, 0),
+      m_tie(FT(64 * DBL_EPSILON * relative_precision<FT>()))
   {
     for(std::size_t i = 0; i < sources.size(); ++i) {
       if(sources[i].is_vertex()) { m_is_vertex_source[sources[i].vertex] = 1; continue; }
@@ -109,7 +112,7 @@ public:
     Barycentric best_b = b;
     for_each_face_holding(m_mesh, f, b, [&](Index g, const Barycentric& bg) {
       const Witness w = best_in_face(g, bg);
-      if(w.value < best.value) { best = w; best_face = g; best_b = bg; }
+      if(replaces(w.value, w.zero_step, best)) { best = w; best_face = g; best_b = bg; }
     });
     f = best_face;
     b = best_b;
@@ -136,8 +139,8 @@ public:
     for(int i = 0; i < 3; ++i) {
       const Index h = 3 * f + i, v = m_mesh.origin[h];
       if(!is_skipped(v)) {
-        const FT d = m_result.distance[v] + CGAL::sqrt(x[i] * x[i] + y[i] * y[i]);
-        if(d < best.value) { best = Witness(); best.kind = Witness::Kind::vertex; best.value = d; best.vertex = v; best.source = m_result.nearest_source[v]; }
+        const FT step = CGAL::sqrt(x[i] * x[i] + y[i] * y[i]), d = m_result.distance[v] + step;
+        if(replaces(d, is_zero_step(step, d), best)) best = vertex_term(d, v, is_zero_step(step, d));
       }
       const bool through_vertex = at_vertex != null_index &&
         (flat || v == at_vertex || m_mesh.origin[next_halfedge(h)] == at_vertex || b[(i + 2) % 3] == FT(0));
@@ -145,7 +148,7 @@ public:
       m_result.windows.for_each(h, [&](const Recorded_window<FT>& r) {
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
-        if(d < best.value) { best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source; }
+        if(replaces(d, false, best)) { best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source; }
       });
     }
     m_mesh.for_each_vertex_on_an_edge_of(f, [&](const typename Mesh::Vertex_on_edge& e) {
@@ -153,8 +156,8 @@ public:
       FT vx, vy;
       point_in_halfedge_frame(m_mesh, 3 * f, e.barycentric, vx, vy);
       const FT dx = vx - x[0], dy = vy - y[0];
-      const FT d = m_result.distance[e.vertex] + CGAL::sqrt(dx * dx + dy * dy);
-      if(d < best.value) { best = Witness(); best.kind = Witness::Kind::vertex; best.value = d; best.vertex = e.vertex; best.source = m_result.nearest_source[e.vertex]; }
+      const FT step = CGAL::sqrt(dx * dx + dy * dy), d = m_result.distance[e.vertex] + step;
+      if(replaces(d, is_zero_step(step, d), best)) best = vertex_term(d, e.vertex, is_zero_step(step, d));
     });
     const auto range = std::equal_range(m_face_sources.begin(), m_face_sources.end(),
                                         Face_source(f, null_index, Barycentric()), face_order);
@@ -163,7 +166,7 @@ public:
       point_in_halfedge_frame(m_mesh, 3 * f, std::get<2>(*it), sx, sy);
       const FT dx = sx - x[0], dy = sy - y[0];
       const FT d = CGAL::sqrt(dx * dx + dy * dy);
-      if(d < best.value) { best = Witness(); best.kind = Witness::Kind::source; best.value = d; best.source = std::get<1>(*it); best.source_barycentric = std::get<2>(*it); }
+      if(replaces(d, false, best)) { best = Witness(); best.kind = Witness::Kind::source; best.value = d; best.source = std::get<1>(*it); best.source_barycentric = std::get<2>(*it); }
     }
     return best;
   }
@@ -177,11 +180,11 @@ public:
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index h = m_mesh.corners[c], f = face_of(h);
       const Witness w = best_in_face(f, corner_barycentric<FT>(h), null_index, v, skipped);
-      if(w.value < best.value) { best = w; face = f; }
+      if(replaces(w.value, w.zero_step, best)) { best = w; face = f; }
     }
     m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) {
       const Witness w = best_in_face(e.face, e.barycentric, null_index, v, skipped);
-      if(w.value < best.value) { best = w; face = e.face; }
+      if(replaces(w.value, w.zero_step, best)) { best = w; face = e.face; }
     });
     return best;
   }
@@ -215,6 +218,33 @@ public:
 private:
   typedef std::tuple<Index, Index, Barycentric> Face_source;   // face, source, point in the face
 
+  // Whether a term of value d replaces best.  At a tie, a term that moves
+  // the walk wins over a step to another vertex at the same point: two
+  // vertices at one point tie, and the walk could go from one to the other
+  // and on into a dead end beyond (a zero-length edge of a zero-area face).
+  bool replaces(const FT& d, bool zero_step, const Witness& best) const
+  {
+    if(best.kind == Witness::Kind::none || zero_step == best.zero_step) return d < best.value;
+    const FT tie = m_tie * best.value;
+    return zero_step ? d < best.value - tie : d <= best.value + tie;
+  }
+
+  // A step to a vertex at the same point, up to the rounding of the frames
+  // (a vertex inside an edge, at a corner of the face).
+  bool is_zero_step(const FT& step, const FT& d) const { return !(step > m_tie * d); }
+
+  Witness vertex_term(const FT& d, Index v, bool zero_step) const
+  {
+    Witness w;
+    w.kind = Witness::Kind::vertex;
+    w.value = d;
+    w.vertex = v;
+    w.zero_step = zero_step;
+    w.source = m_result.nearest_source[v];
+    return w;
+  }
+   // face, source, point in the face
+
   static bool face_order(const Face_source& a, const Face_source& b) { return std::get<0>(a) < std::get<0>(b); }
 
   static FT via(const Recorded_window<FT>& r, const FT& c, const FT& x, const FT& y)
@@ -227,6 +257,7 @@ private:
   const Propagation_result<FT>& m_result;
   std::vector<unsigned char> m_is_vertex_source;
   std::vector<Face_source> m_face_sources;
+  FT m_tie;   // relative: terms this close are tied
 };
 
 } // namespace internal
