@@ -543,7 +543,7 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
                   "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"recorded_windows\": %zu, \"vertices_popped\": %zu, "
                   "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
                   "\"pruned_one_angle_one_split\": %zu, \"pruned_edge_trimming\": %zu, "
-                  "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
+                  "\"pruned_vertex_check\": %zu, \"pruned_repeated_crossing\": %zu, \"pseudo_source_emissions\": %zu, "
                   "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
                   options.kernel.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(),
                   indices.number_of_vertices(), file.file_faces.size(), geodesic.sources().size(), targets.size(),
@@ -551,7 +551,7 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
                   s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
                   s.windows_propagated, s.peak_live_windows, s.recorded_windows, s.vertices_popped,
                   s.pruned_rule_1, s.pruned_rule_2, s.pruned_rule_3, s.pruned_one_angle_one_split,
-                  s.pruned_edge_trimming, s.pruned_vertex_check,
+                  s.pruned_edge_trimming, s.pruned_vertex_check, s.pruned_repeated_crossing,
                   s.pseudo_source_emissions, s.unreachable_vertices, r.max_distance, geodesic.memory_bytes());
     r.stats = "{\"mesh\": " + json_string(options.mesh) + buffer;
   }

@@ -446,6 +446,53 @@ Field_sample sample(const Mesh& m, double factor)
   return r;
 }
 
+// Closed surfaces made only of zero-area faces: every distance runs along
+// their line (a pencil along the line went round them for ever).
+TEST(Zero_area_faces, closed_surfaces_of_collinear_faces)
+{
+  Soup pillow;   // two faces glued along their three collinear edges
+  for(double x : {0., 1., 2.}) pillow.add_point(Point_3(x, 0, 0));
+  pillow.triangles = {{{0, 1, 2}}, {{0, 2, 1}}};
+  Soup tetrahedron;   // four collinear points
+  for(double x : {0., 1., 2., 3.}) tetrahedron.add_point(Point_3(x, 0, 0));
+  tetrahedron.triangles = {{{0, 1, 2}}, {{0, 2, 3}}, {{0, 3, 1}}, {{1, 3, 2}}};
+  for(const Soup* s : {&pillow, &tetrahedron}) {
+    const Mesh m = s->mesh();
+    for(std::size_t source = 0; source < s->points.size(); ++source) {
+      Geodesic g(m);
+      g.add_source(Soup::vd(source));
+      g.propagate();
+      for(std::size_t v = 0; v < s->points.size(); ++v)
+        EXPECT_EQ(g.distance(Soup::vd(v)), euclid(s->points[v], s->points[source]))
+          << s->points.size() << " points, source " << source << ", vertex " << v;
+    }
+  }
+}
+
+// The same tetrahedron flattened to a sliver thinner than rounding: a turn
+// round it ties with the shorter paths, so windows went round it for ever
+// (1e-17) or 200,000 times (1e-10); a ray that crossed more edges than the
+// mesh has crossed one twice and carries no shortest path.
+TEST(Zero_area_faces, closed_slivers_thinner_than_rounding)
+{
+  for(double thickness : {1e-300, 1e-17, 1e-10, 1e-3}) {
+    Soup s;
+    for(const Point_3& p : {Point_3(0, 0, 0), Point_3(1, thickness, 0), Point_3(2, 0, thickness), Point_3(3, 0, 0)})
+      s.add_point(p);
+    s.triangles = {{{0, 1, 2}}, {{0, 2, 3}}, {{0, 3, 1}}, {{1, 3, 2}}};
+    const Mesh m = s.mesh();
+    for(std::size_t source = 0; source < 4; ++source) {
+      Geodesic g(m);
+      g.add_source(Soup::vd(source));
+      g.propagate();
+      EXPECT_LT(g.statistics().windows_propagated, 100u) << "thickness " << thickness;
+      const std::vector<double> ref = smsp_distances(m, Soup::vd(source));
+      for(std::size_t v = 0; v < 4; ++v)
+        EXPECT_NEAR(g.distance(Soup::vd(v)), ref[v], 1e-15) << "thickness " << thickness << ", source " << source << ", vertex " << v;
+    }
+  }
+}
+
 // Glued copies of a pinch vertex and distinct vertices at one point (a
 // zero-length edge of a zero-area face): the path walks from one to the
 // other and on, and never into the dead end beyond (it threw before).
@@ -511,6 +558,30 @@ TEST(Zero_area_faces, paths_through_coincident_vertices_found_by_fuzzing)
     for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
     EXPECT_NEAR(length, g.distance(v), 1e-12 * g.distance(v)) << "vertex " << std::size_t(v);
   }
+}
+
+// A needle cone: six faces round an apex far above a small rim, an angle
+// sum of 3.2e-5 rad.  Rays that went once round the apex crossed one of its
+// edges twice and carry no shortest path; before that rule, about 36 /
+// (angle sum) windows (a million) went round it.
+TEST(Needle_faces, windows_do_not_wind_round_a_needle_cone)
+{
+  Soup s;
+  const double pi = std::acos(-1.);
+  for(int i = 0; i < 6; ++i) s.add_point(Point_3(0.5 * std::cos(i * pi / 3), 0.5 * std::sin(i * pi / 3), 0));
+  const std::size_t apex = s.add_point(Point_3(0, 0, 92500));
+  for(std::size_t i = 0; i < 6; ++i) s.triangles.push_back({{i, (i + 1) % 6, apex}});
+  const Mesh m = s.mesh();
+  Geodesic g(m);
+  g.add_source(Soup::vd(0));
+  g.propagate();
+  EXPECT_LT(g.statistics().windows_propagated, 100u);
+  EXPECT_GT(g.statistics().pruned_repeated_crossing, 0u);
+  const std::vector<double> ref = smsp_distances(m, Soup::vd(0));
+  for(vertex_descriptor v : vertices(m))
+    EXPECT_NEAR(g.distance(v), ref[std::size_t(v)], 1e-15 * bbox_diagonal(m)) << "vertex " << std::size_t(v);
+  // On the rim, the distances are those of the flat hexagon, round the rim or across.
+  EXPECT_NEAR(g.distance(Soup::vd(1)), 0.5, 1e-15);
 }
 
 TEST(Scale, power_of_two_scales_give_bit_identical_distances)

@@ -37,6 +37,10 @@ struct Statistics
   std::size_t pruned_edge_trimming = 0;
   /// windows removed by checking with vertices (Case 12)
   std::size_t pruned_vertex_check = 0;
+  /// windows whose rays crossed an edge twice, which a shortest path never does: once round a vertex
+  /// (round the apex of a needle cone they would go about pi / (angle sum) times), or more edges than
+  /// the mesh has (round a closed component of faces thinner than rounding)
+  std::size_t pruned_repeated_crossing = 0;
   /// windows entirely beyond `maximum_distance`
   std::size_t pruned_beyond_maximum_distance = 0;
   /// windows too thin to carry a path (see the traits' tolerances)

@@ -41,10 +41,12 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -137,6 +139,11 @@ public:
     m_geodesic_update.clear();
     m_emissions.clear();
     if(Rules::one_angle_one_split) m_occupants.assign(nh, Apex_occupant<FT>());
+    m_along_line.clear();
+    std::size_t edges_of_two_faces = 0;
+    for(Index o : m_mesh.opposite_halfedge) edges_of_two_faces += o != null_index ? 1 : 0;
+    edges_of_two_faces /= 2;
+    m_max_hops = edges_of_two_faces < Window::max_hops ? std::uint32_t(edges_of_two_faces) : Window::max_hops + 1u;
     if(Rules::edge_trimming) {
       m_edge_windows.resize(nh);
       for(std::vector<Window>& e : m_edge_windows) e.clear();
@@ -210,6 +217,7 @@ public:
     std::size_t per_edge = m_occupants.capacity() * sizeof(Apex_occupant<FT>) +
                            m_edge_windows.capacity() * sizeof(std::vector<Window>);
     for(const std::vector<Window>& e : m_edge_windows) per_edge += e.capacity() * sizeof(Window);
+    for(const auto& e : m_along_line) per_edge += sizeof(e) + e.second.capacity() * sizeof(Window);
     return per_vertex + per_face + per_halfedge + per_edge + m_arena.memory_bytes() +
            m_output.capacity() * sizeof(Window) + m_apex.capacity() * sizeof(Apex_visibility<FT>) +
            m_barrier.capacity() * sizeof(std::pair<bool, FT>);
@@ -388,6 +396,7 @@ private:
       w.source = source;
       w.k0 = w.k1 = m_mesh.length[hb];          // v on the path b -> v -> a
       w.exact0 = w.exact1 = true;
+      w.hops = 1;   // about to cross its edge
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       const FT db = (*m_distance)[b], da = (*m_distance)[a];
       if(Rules::checking_with_vertices &&
@@ -434,6 +443,7 @@ private:
       w.source = source;
       w.k0 = -infinity(); w.k1 = infinity();
       w.exact0 = w.exact1 = false;
+      w.hops = 1;
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(Rules::edge_trimming && !survives_trimming(w, target)) continue;
       ++m_stats->windows_from_pseudo_sources;
@@ -597,6 +607,22 @@ private:
     ++m_stats->windows_propagated;
     if(m_secondary) ++m_stats->secondary_propagations;
     Window n;
+    // A shortest path crosses an edge at most once (the segment of the edge
+    // between two crossings is shorter), so rays that went once round the
+    // vertex the input and output edges share, crossing each of its edges,
+    // or that crossed more edges than the mesh has, carry none.  Without
+    // this, windows go round the apex of a needle cone about pi / (angle
+    // sum) times, and for ever round a closed sliver thinner than rounding
+    // (every turn ties).
+    const bool round_the_same_vertex = w.turns != 0 && w.pivot_at_origin == (o.left ? 1u : 0u);
+    n.turns = !round_the_same_vertex ? 2u : w.turns == Window::max_turns ? w.turns : w.turns + 1u;
+    n.pivot_at_origin = o.left;   // the left output edge starts at the input's origin, the right one ends at its end
+    n.hops = w.hops == Window::max_hops ? w.hops : w.hops + 1u;
+    const Index pivot = o.left ? o.start_vertex : o.end_vertex;
+    if(n.turns > std::uint32_t(m_mesh.corner_begin[pivot + 1] - m_mesh.corner_begin[pivot]) || n.hops > m_max_hops) {
+      ++m_stats->pruned_repeated_crossing;
+      return;
+    }
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
     n.source = w.source;
@@ -641,8 +667,31 @@ private:
       ++m_stats->pruned_vertex_check;
       return;
     }
+    if(along_line && is_repeated_along_line(n, o.target)) { ++m_stats->dropped_degenerate; return; }
     if(Rules::edge_trimming && !survives_trimming(n, o.target)) return;
     push_checked(n);
+  }
+
+  // A pencil along a line of zero-area faces reaches the same points at the
+  // same distances on each of their edges: nothing stops it going round
+  // (two faces glued along all three collinear edges, no vertex ever
+  // shorter).  It enters a face only where no pencil along the line that
+  // entered it there before is shorter.  Such pencils are rare: they are
+  // kept by halfedge only when there is one.
+  bool is_repeated_along_line(const Window& c, Index target)
+  {
+    std::vector<Window>& before = m_along_line[target];
+    for(const Window& b : before) {
+      if(b.b0 > c.b0 || b.b1 < c.b1) continue;
+      // Both distance functions are convex, with one minimum each (at px):
+      // comparing at c's ends and at both minima inside c decides.
+      const FT xs[] = { c.b0, c.b1, (std::min)((std::max)(b.px, c.b0), c.b1), (std::min)((std::max)(c.px, c.b0), c.b1) };
+      bool not_longer = true;
+      for(const FT& x : xs) not_longer = not_longer && !m_margin.shorter(distance_at(c, x), distance_at(b, x));
+      if(not_longer) return true;
+    }
+    before.push_back(c);
+    return false;
   }
 
   // MMP's window trimming: the windows that reached the edge of `target`
@@ -682,6 +731,7 @@ private:
     w.b0 = b0; w.b1 = b1;
     w.d1 = w.d0; w.d0 = d0;
     w.px = L - w.px; w.py = -w.py;
+    w.pivot_at_origin = !w.pivot_at_origin;
   }
 
   // A window is dropped if it is both short on its edge and thin as seen
@@ -881,6 +931,8 @@ private:
   std::vector<Index> m_emissions;
   std::vector<Apex_occupant<FT> > m_occupants;             // one angle one split, per halfedge
   std::vector<std::vector<Window> > m_edge_windows;        // window trimming, per edge (lower halfedge)
+  std::uint32_t m_max_hops = 0;   // edges a ray may cross: those of two faces (or no limit)
+  std::unordered_map<Index, std::vector<Window> > m_along_line;   // pencils along zero-area faces, per halfedge entered
 
   // Scratch buffers, kept to avoid allocations in the hot loop.
   std::vector<std::pair<Index, Pencil> > m_visibility;

@@ -44,9 +44,18 @@ struct Window
   FT px, py;
   FT sigma;
   FT k0, k1;
-  bool exact0, exact1;
+  // exact0 and exact1, then what the rays crossed (a shortest path crosses
+  // an edge at most once, see Vertex_sorted_propagation::emit_part): one word.
+  std::uint32_t exact0 : 1, exact1 : 1;
+  std::uint32_t pivot_at_origin : 1;   // the end of the window's halfedge that `turns` goes round
+  std::uint32_t turns : 8;             // edges crossed in a row round one vertex (0: none yet), saturating
+  std::uint32_t hops : 21;             // edges crossed since the pseudo-source, saturating
   Index source;       // which source the paths of the window come from
   Index prev, next;   // intrusive doubly linked window list
+
+  Window() : exact0(0), exact1(0), pivot_at_origin(0), turns(0), hops(0) {}
+
+  static const std::uint32_t max_turns = 255, max_hops = (1u << 21) - 1;
 
   FT distance_at_b0() const { return sigma + d0; }
   FT distance_at_b1() const { return sigma + d1; }
