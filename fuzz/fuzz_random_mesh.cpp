@@ -12,9 +12,6 @@
 //     sources, and an isolated source vertex makes it read out of bounds)
 //     and no zero-area face (there it answers distances longer than an edge
 //     joining the two vertices, see fuzz/README.md).
-// The meshes of known engine issues are skipped (known_engine_issues.h).
-
-#include "known_engine_issues.h"
 
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/triangle_soup_to_surface_mesh.h>
@@ -166,10 +163,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                     c.points[t[2]], c.barycentric[2]);
   }
 
-  if(const char* issue = smvg_fuzz::known_engine_issue(m)) {
-    smvg_fuzz::report_skip(issue);
-    return 0;
-  }
   CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(m, CGAL::parameters::vertex_index_map(smvg::soup_vertex_map(conversion)));
   if(c.source_is_vertex) geodesic.add_source(vertex_descriptor(static_cast<Mesh::size_type>(c.source_vertex)));
   else geodesic.add_source(location);

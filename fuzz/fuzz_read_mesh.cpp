@@ -2,10 +2,8 @@
 // of its formats.  A refusal must be a std::invalid_argument with a one-line
 // message; a mesh that is read must be a valid Surface_mesh holding the
 // file's faces, and a propagation from vertex 0 with recorded windows must
-// give 0 there and a shortest path whose length is the distance (except on
-// the meshes of known engine issues, see known_engine_issues.h).
+// give 0 there and a shortest path whose length is the distance.
 
-#include "known_engine_issues.h"
 #include "read_triangle_mesh.h"
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -59,10 +57,6 @@ void check_mesh(const Smvg_example::Triangle_mesh_file& file)
 void propagate(const Smvg_example::Triangle_mesh_file& file)
 {
   const Mesh& mesh = file.mesh;
-  if(const char* issue = smvg_fuzz::known_engine_issue(mesh)) {
-    smvg_fuzz::report_skip(issue);
-    return;
-  }
   CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(
     mesh, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(file.conversion)));
   geodesic.add_source(vertex_descriptor(0));
