@@ -10,9 +10,9 @@
 // one.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/triangle_soup_to_surface_mesh.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -51,20 +51,19 @@ const double infinity = std::numeric_limits<double>::infinity();
 struct Soup_mesh
 {
   Mesh mesh;
+  CGAL::Surface_mesh_vtp_geodesics_3::Triangle_soup_conversion conversion;   // the row of V of every vertex
   std::vector<vertex_descriptor> vertex_of_row;   // row of V -> vertex
   std::vector<face_descriptor> face_of_row;       // row of F -> face
 };
 
-// The one conversion from (V, F) to a mesh: CGAL's polygon soup functions,
-// which refuse what is not a manifold, consistently oriented mesh.  (To be
-// replaced by triangle_soup_to_surface_mesh.h, which orients soups and splits
-// pinch vertices; the rest of the module only uses Soup_mesh.)
+// The one conversion from (V, F) to a mesh, the tool's: faces oriented,
+// vertices where several fans meet split into one vertex per fan (glued
+// back by the geodesic's vertex_index_map); row i of V is vertex i, row j of
+// F face j.  What is no orientable surface is refused with the tool's message.
 Soup_mesh soup_to_mesh(const std::vector<Point_3>& points, const std::vector<Triangle>& triangles)
 {
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(triangles))
-    throw std::invalid_argument("(V, F) is not a manifold, consistently oriented triangle mesh");
   Soup_mesh r;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, r.mesh);
+  r.conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, r.mesh);
   for(std::size_t i = 0; i < points.size(); ++i) r.vertex_of_row.push_back(vertex_descriptor(static_cast<Mesh::size_type>(i)));
   for(std::size_t j = 0; j < triangles.size(); ++j) r.face_of_row.push_back(face_descriptor(static_cast<Mesh::size_type>(j)));
   return r;
@@ -282,7 +281,8 @@ public:
     m_triangles = triangles;
     py::gil_scoped_release nogil;
     m_soup.reset(new Soup_mesh(soup_to_mesh(points, triangles)));
-    m_geodesic.reset(new Geodesic(m_soup->mesh));
+    m_geodesic.reset(new Geodesic(m_soup->mesh, CGAL::parameters::vertex_index_map(
+                                    CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(m_soup->conversion))));
   }
 
   // Sets the sources and propagates; the vertex distances, by row of V.
@@ -381,6 +381,7 @@ public:
     d["pruned_one_angle_one_split"] = s.pruned_one_angle_one_split;
     d["pruned_edge_trimming"] = s.pruned_edge_trimming;
     d["pruned_vertex_check"] = s.pruned_vertex_check;
+    d["pruned_repeated_crossing"] = s.pruned_repeated_crossing;
     d["pruned_beyond_maximum_distance"] = s.pruned_beyond_maximum_distance;
     d["dropped_degenerate"] = s.dropped_degenerate;
     d["recorded_windows"] = s.recorded_windows;
@@ -438,7 +439,7 @@ private:
     int k = 0;
     for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(halfedge(f, m_soup->mesh), m_soup->mesh)) {
       int j = 0;
-      while(j < 3 && m_soup->vertex_of_row[m_triangles[row][j]] != source(h, m_soup->mesh)) ++j;
+      while(j < 3 && m_triangles[row][j] != m_soup->conversion.soup_vertex[std::size_t(source(h, m_soup->mesh))]) ++j;
       if(j == 3) throw std::logic_error("vtp_geodesic: a face differs from its row of F");
       b[k++] = p.barycentric[j];
     }

@@ -241,10 +241,36 @@ def test_unreachable_vertices_are_at_infinity():
     assert solver.distances(8)[8] == 0   # an isolated source reaches only itself
 
 
+def test_flipped_faces_and_pinch_vertices_are_answered():
+    # Face 0 flipped: the faces are oriented, the distances are the tetrahedron's.
+    flipped = F4.copy()
+    flipped[0] = flipped[0][[0, 2, 1]]
+    assert np.array_equal(vtp_geodesic.distances(V4, flipped, 1), vtp_geodesic.distances(V4, F4, 1))
+    solver = vtp_geodesic.Solver(V4, flipped)
+    solver.distances((0, (0.2, 0.3, 0.5)))   # barycentric coordinates on the row's own vertex order
+    assert solver.distance_at(0, (0.2, 0.3, 0.5)) == 0
+    # Two tetrahedra sharing vertex 0 (a pinch): geodesics pass through it.
+    V = np.vstack([V4, -V4[1:]])
+    F = np.vstack([F4, np.where(F4 == 0, 0, F4 + 3)])
+    d = vtp_geodesic.distances(V, F, 1)
+    assert d[4] == pytest.approx(d[0] + 1, rel=1e-15)
+    assert d[6] == pytest.approx(d[0] + 1, rel=1e-15)
+    assert path_passes_through(V, F, 1, 4, V4[0])
+
+
+def path_passes_through(V, F, source, target, point):
+    solver = vtp_geodesic.Solver(V, F)
+    solver.distances(source)
+    return any(np.allclose(p, point, atol=1e-15) for p in solver.path(target))
+
+
 # ---------------------------------------------------------------------------
 # Bad input raises ValueError with a precise message, and nothing crashes
 
 V4, F4 = tetrahedron()
+# A Möbius strip: five triangles round a twisted band.
+MOEBIUS_V = np.array([[math.cos(i * 1.2566), math.sin(i * 1.2566), 0.1 * i] for i in range(5)])
+MOEBIUS_F = np.array([[0, 1, 2], [1, 2, 3], [2, 3, 4], [3, 4, 0], [4, 0, 1]])
 
 BAD_INPUTS = [
     (lambda: vtp_geodesic.distances(V4[:, :2], F4, 0), r"V must be an array of shape \(n, 3\), not \(4, 2\)"),
@@ -259,9 +285,9 @@ BAD_INPUTS = [
     (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, 1, 4]]]), 0), r"F has a face with a vertex index out of range \(face 4: 4, V has 4 rows\)"),
     (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, -1, 2]]]), 0), r"F has a negative vertex index \(face 4\)"),
     (lambda: vtp_geodesic.distances(V4, F4.astype(np.uint64) + np.uint64(2**63), 0), r"out of range"),
-    (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, 2, 1]]]), 0), r"\(V, F\) is not a manifold, consistently oriented triangle mesh"),
-    (lambda: vtp_geodesic.distances(V4, [[0, 1, 2], [0, 1, 3], [0, 3, 2], [1, 2, 3]], 0), r"not a manifold, consistently oriented"),   # face 0 flipped
-    (lambda: vtp_geodesic.distances(V4, [[0, 0, 1]], 0), r"not a manifold, consistently oriented"),   # a repeated corner
+    (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, 2, 1]]]), 0), r"the edge between vertices 0 and 2 is shared by 3 faces \(at most 2 can share an edge\)"),
+    (lambda: vtp_geodesic.distances(V4, [[0, 0, 1]], 0), r"face 0 has the vertex 0 twice \(a degenerate face\)"),
+    (lambda: vtp_geodesic.distances(MOEBIUS_V, MOEBIUS_F, 0), r"the mesh is not orientable \(like a Möbius strip\)"),
     (lambda: vtp_geodesic.distances(V4, F4, 4), r"source 4 is not a vertex index \(the mesh has 4 vertices\)"),
     (lambda: vtp_geodesic.distances(V4, F4, -1), r"source -1 is not a vertex index \(the mesh has 4 vertices\)"),
     (lambda: vtp_geodesic.distances(V4, F4, 2**80), r"source 1208925819614629174706176 is not a vertex index \(the mesh has 4 vertices\)"),
