@@ -13,6 +13,7 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
+#include <chrono>
 #include <iostream>
 #include <stdexcept>
 
@@ -655,15 +656,61 @@ TEST(Api, statistics_are_filled)
 {
   std::shared_ptr<const Mesh> m = cgal_mesh("elephant.off");
   ASSERT_TRUE(m);
+  typedef std::chrono::steady_clock Clock;
+  const Clock::time_point t0 = Clock::now();
   CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(*m);
+  const Clock::time_point t1 = Clock::now();
   geodesic.add_source(vd(0));
   geodesic.propagate();
-  const auto& s = geodesic.statistics();
+  const Clock::time_point t2 = Clock::now();
+  const CGAL::Surface_mesh_vtp_geodesics_3::Statistics s = geodesic.statistics();   // a copy: propagate() resets it
   EXPECT_GE(s.vertices_popped, num_vertices(*m));
   EXPECT_GT(s.windows_propagated, num_faces(*m));
   EXPECT_GT(s.peak_live_windows, 0u);
+  EXPECT_LT(s.peak_live_windows, s.windows_propagated);
   EXPECT_GT(s.windows_from_pseudo_sources, 0u);
-  EXPECT_GE(s.propagation_time_s, 0.);
+  EXPECT_GT(s.pruned_rule_1 + s.pruned_rule_2 + s.pruned_vertex_check, 0u);
+  // The default records windows for surface queries: every window that entered a face.
+  EXPECT_GT(s.recorded_windows, num_faces(*m));
+  EXPECT_EQ(s.unreachable_vertices, 0u);
+  // The clocks time what they say: within the calls around them.
+  EXPECT_GT(s.preprocessing_time_s, 0.);
+  EXPECT_LE(s.preprocessing_time_s, std::chrono::duration<double>(t1 - t0).count());
+  EXPECT_GT(s.propagation_time_s, 0.);
+  EXPECT_LE(s.propagation_time_s, std::chrono::duration<double>(t2 - t1).count());
+
+  // Vertex distances only: nothing recorded, the same propagation.
+  geodesic.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+  EXPECT_EQ(geodesic.statistics().recorded_windows, 0u);
+  EXPECT_EQ(geodesic.statistics().windows_propagated, s.windows_propagated);
+
+  // Unreachable vertices are counted: beyond a radius, and on another component.
+  geodesic.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(0.1));
+  std::size_t beyond = 0;
+  for(vertex_descriptor v : vertices(*m)) beyond += std::isinf(geodesic.distance(v)) ? 1 : 0;
+  EXPECT_GT(beyond, 0u);
+  EXPECT_EQ(geodesic.statistics().unreachable_vertices, beyond);
+}
+
+// A guard on the pruning: the windows propagated by the default rules from
+// vertex 0 of three meshes, as counted when this test was written (VTP with
+// the order-free merge).  More windows is a pruning regression (optimize
+// without giving pruning away); fewer is welcome, once the oracle tests
+// agree: update the numbers then.
+TEST(Window_counts, the_default_rules_prune_as_much_as_they_did)
+{
+  const std::pair<const char*, std::size_t> counts[] = {
+    {"elephant.off", 47336}, {"cheese.off", 283984}, {"bunny00.off", 1987377}};
+  for(const auto& c : counts) {
+    std::shared_ptr<const Mesh> m = cgal_mesh(c.first);
+    ASSERT_TRUE(m) << c.first;
+    CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(*m);
+    geodesic.add_source(vd(0));
+    geodesic.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    const std::size_t n = geodesic.statistics().windows_propagated;
+    EXPECT_LE(n, c.second) << c.first << ": more windows than the " << c.second << " counted";
+    std::cout << "[ info     ] " << c.first << ": " << n << " windows (guard " << c.second << ")" << std::endl;
+  }
 }
 
 } // namespace
