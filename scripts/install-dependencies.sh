@@ -3,7 +3,8 @@
 # and those of scripts/build-docs.sh (doxygen, graphviz, bibtex from
 # texlive-binaries), scripts/render-distance-field.py (python3-matplotlib) and
 # the Python module and its tests (python3-dev, pybind11-dev, python3-numpy,
-# python3-pytest).
+# python3-pytest), and scripts/ci/fuzz.sh (clang-14, libclang-rt-14-dev:
+# libFuzzer and the sanitizers' runtimes).
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
@@ -12,4 +13,5 @@ DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recomme
   g++ cmake make ccache libcgal-dev libcgal-demo libboost-dev libeigen3-dev \
   libgtest-dev libgmp-dev libmpfr-dev \
   doxygen graphviz texlive-binaries python3-matplotlib \
-  python3-dev pybind11-dev python3-numpy python3-pytest >/dev/null
+  python3-dev pybind11-dev python3-numpy python3-pytest \
+  clang-14 libclang-rt-14-dev >/dev/null

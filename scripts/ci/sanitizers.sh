@@ -11,14 +11,19 @@
 # 3.6 min (all of them: 9.2 min).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+# Line tables only (-g1): enough for the reports' stack traces, and much
+# quicker to compile than full debug information.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE \
+  -DCMAKE_CXX_FLAGS_DEBUG="-g1" -DSMVG_BUILD_PYTHON=OFF -DSMVG_BUILD_BENCHMARK=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -DCGAL_NDEBUG -O1" \
   >/dev/null
 # The programs and tests of the unit label only (not the extended sweep, the benchmark or the examples).
 cmake --build build-asan -j2 --target vtp_geodesic_distances compare_distances test_against_smsp \
-  test_analytic_metamorphic test_surface_queries test_rule_sets test_pruning_cases test_kernels test_input_handling
+  test_analytic_metamorphic test_surface_queries test_rule_sets test_pruning_cases test_kernels test_input_handling \
+  test_degenerate_input test_graph_models
 cd build-asan
-exclude=(-E "refined_elephant|Smsp_defects|High_precision")
-if [ "${SMVG_SANITIZE_ALL:-0}" = 1 ]; then exclude=(); fi
+# Also left out: the examples (not built here) and the compile-failure checks (no code runs).
+exclude=(-E "refined_elephant|Smsp_defects|High_precision|^example_|_is_refused$")
+if [ "${SMVG_SANITIZE_ALL:-0}" = 1 ]; then exclude=(-E "^example_|_is_refused$"); fi
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -L unit "${exclude[@]}" --output-on-failure -j2
