@@ -8,6 +8,9 @@
 
 #include "vtp_test_meshes.h"
 
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/triangle_soup_to_surface_mesh.h>
+
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -111,5 +114,69 @@ INSTANTIATE_TEST_SUITE_P(Cgal_data_set, Sweep, ::testing::ValuesIn(data_set_mesh
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return sanitize_test_name(info.param);
                          });
+
+// polygon_mesh.off: boundary loops touch at vertices.  Read as a soup and
+// split there, then glued back by vertex_index_map, geodesics pass through
+// those vertices.  The reference: SMSP on the split mesh, from the source and
+// from every copy, and the shortest way through the pinches (a Dijkstra over
+// them: the distance to a pinch is the shortest to any of its copies).
+// Eight SMSP runs: a minute, hence here rather than with the unit tests.
+TEST(Pinch_vertices, polygon_mesh_off_glued_matches_smsp_through_the_pinches)
+{
+  std::vector<Point_3> points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  ASSERT_TRUE(CGAL::IO::read_polygon_soup(cgal_mesh_path("polygon_mesh.off"), points, triangles));
+  Mesh m;
+  const CGAL::Surface_mesh_vtp_geodesics_3::Triangle_soup_conversion conversion =
+    CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
+  ASSERT_FALSE(conversion.split_vertices.empty());
+  const std::size_t np = conversion.split_vertices.size();
+  std::vector<std::vector<vertex_descriptor> > copies(np);   // by pinch
+  for(vertex_descriptor v : vertices(m)) {
+    const auto it = std::find(conversion.split_vertices.begin(), conversion.split_vertices.end(),
+                              conversion.soup_vertex[std::size_t(v)]);
+    if(it != conversion.split_vertices.end()) copies[std::size_t(it - conversion.split_vertices.begin())].push_back(v);
+  }
+  std::vector<std::vector<std::vector<double> > > from_copy(np);   // SMSP from each copy of each pinch
+  for(std::size_t p = 0; p < np; ++p)
+    for(vertex_descriptor c : copies[p]) from_copy[p].push_back(smsp_distances(m, c));
+  auto nearest_copy = [&](const std::vector<double>& d, std::size_t p) {
+    double best = inf;
+    for(vertex_descriptor c : copies[p]) best = std::min(best, d[std::size_t(c)]);
+    return best;
+  };
+  const double tol = 1e-12 * bbox_diagonal(m);
+  std::size_t through_pinches = 0;
+  for(vertex_descriptor source : {vertex_descriptor(0), copies[0][0], pseudo_random_vertices(m, 1, vertex_descriptor(0), 3)[0]}) {
+    SCOPED_TRACE("source vertex " + std::to_string(std::size_t(source)));
+    const std::vector<double> direct = smsp_distances(m, source);
+    // Dijkstra over the pinches (few: a quadratic scan).
+    std::vector<double> to_pinch(np);
+    for(std::size_t p = 0; p < np; ++p) to_pinch[p] = nearest_copy(direct, p);
+    std::vector<char> done(np, 0);
+    for(std::size_t k = 0; k < np; ++k) {
+      std::size_t p = np;
+      for(std::size_t q = 0; q < np; ++q) if(!done[q] && (p == np || to_pinch[q] < to_pinch[p])) p = q;
+      done[p] = 1;
+      for(std::size_t q = 0; q < np; ++q)
+        for(const std::vector<double>& d : from_copy[p]) to_pinch[q] = std::min(to_pinch[q], to_pinch[p] + nearest_copy(d, q));
+    }
+    CGAL::Surface_mesh_vtp_geodesic<Mesh> g(
+      m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
+    g.add_source(source);
+    g.propagate();
+    for(vertex_descriptor v : vertices(m)) {
+      const std::size_t i = std::size_t(v);
+      double ref = direct[i];
+      for(std::size_t p = 0; p < np; ++p)
+        for(const std::vector<double>& d : from_copy[p]) ref = std::min(ref, to_pinch[p] + d[i]);
+      if(ref < direct[i] - tol) ++through_pinches;
+      EXPECT_NEAR(g.distance(v), ref, tol) << "vertex " << i;
+    }
+  }
+  EXPECT_GT(through_pinches, 0u);   // the glue matters
+  std::cout << "[ info     ] polygon_mesh.off: " << np << " pinch vertices, " << through_pinches
+            << " vertex distances through them" << std::endl;
+}
 
 } // namespace
