@@ -3,6 +3,7 @@
 // windows' sources below): for each pruning case the engine implements, one
 // configuration where it must prune and one where it must not.
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Edge_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_one_split.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
@@ -129,29 +130,36 @@ TEST(Rule_1, apex_visibility_is_straight_inside_the_interval_and_bent_outside)
 // One angle one split: the first window to reach C = (0.5, 1) through the
 // edge occupies the angle; a later, longer one is cut at the occupant's S
 // (its rays crossing [S, C] removed), a tied one is not, a shorter one
-// takes the angle over.
+// takes the angle over, and then cuts the windows that came before it in
+// its list (they cross the face together).
 TEST(One_angle_one_split, later_longer_windows_are_cut_at_the_occupants_path)
 {
   Apex_occupant<double> occupant;
   const W first = window(0, 1, 0.4, -1, 0, 0, 1);
-  const std::pair<bool, double> a = occupant.admit(apex_visibility(first, 0.5, 1.), margin);
-  EXPECT_FALSE(a.first);
+  occupant.occupy(apex_visibility(first, 0.5, 1.));
+  EXPECT_FALSE(occupant.barrier(apex_visibility(first, 0.5, 1.), margin).first);
   EXPECT_DOUBLE_EQ(occupant.point, 0.45);   // where the line from (0.4, -1) to C crosses the edge
   EXPECT_DOUBLE_EQ(occupant.distance, std::sqrt(0.01 + 4));
 
   const W longer = window(0.2, 0.9, 0.8, -1, 0.1, 0, 1);
-  const std::pair<bool, double> b = occupant.admit(apex_visibility(longer, 0.5, 1.), margin);
+  occupant.occupy(apex_visibility(longer, 0.5, 1.));
+  const std::pair<bool, double> b = occupant.barrier(apex_visibility(longer, 0.5, 1.), margin);
   EXPECT_TRUE(b.first);
   EXPECT_DOUBLE_EQ(b.second, 0.45);
   EXPECT_DOUBLE_EQ(occupant.point, 0.45);   // still the first one's
 
   const W tied = window(0, 1, 0.6, -1, 0, 0, 1);   // mirror image: the same distance to C
-  EXPECT_FALSE(occupant.admit(apex_visibility(tied, 0.5, 1.), margin).first);
+  occupant.occupy(apex_visibility(tied, 0.5, 1.));
+  EXPECT_FALSE(occupant.barrier(apex_visibility(tied, 0.5, 1.), margin).first);
 
   const W shorter = window(0, 1, 0.5, -0.5, 0, 0, 1);
-  EXPECT_FALSE(occupant.admit(apex_visibility(shorter, 0.5, 1.), margin).first);
+  occupant.occupy(apex_visibility(shorter, 0.5, 1.));
+  EXPECT_FALSE(occupant.barrier(apex_visibility(shorter, 0.5, 1.), margin).first);
   EXPECT_DOUBLE_EQ(occupant.distance, 1.5);
   EXPECT_DOUBLE_EQ(occupant.point, 0.5);
+  const std::pair<bool, double> f = occupant.barrier(apex_visibility(first, 0.5, 1.), margin);
+  EXPECT_TRUE(f.first);
+  EXPECT_DOUBLE_EQ(f.second, 0.5);
 }
 
 // MMP's window trimming: two windows crossing once split the overlap at their tie.
@@ -209,6 +217,105 @@ TEST(Window_trimming, two_ties_cut_only_the_inner_window)
   const double u = std::sqrt(0.265 * 0.265 - 0.04);
   EXPECT_NEAR(inner.b0, 0.5 - u, 1e-9);
   EXPECT_NEAR(inner.b1, 0.5 + u, 1e-9);
+}
+
+// MMP's edge-resident windows (VTP-MMP): a window waiting on an edge is cut
+// where a later, shorter one arrives, before it propagates, from either
+// side of the edge; one beaten everywhere is removed, and freed once its
+// list comes up.  Halfedges 0 and 1 are the two sides of an edge of length 1.
+TEST(Edge_windows, a_waiting_window_shrinks_where_a_new_one_is_shorter)
+{
+  Window_arena<double> arena;
+  Edge_windows<double> edges;
+  edges.reset(2);
+  std::size_t trimmed = 0;
+  Window_list list;
+  W waiting = window(0, 1, 0, -1, 0, 0, 1);   // from below 0, on halfedge 0
+  ASSERT_TRUE(edges.trim(waiting, 0, 1, 1., arena, margin, trimmed));
+  arena.push_back(list, waiting);
+  const Index w = list.tail;
+  edges.add(w, 0, 1);
+
+  // From below 1, on the same side: the two tie at x = 0.5.
+  W right = window(0, 1, 1, -1, 0, 0, 1);
+  EXPECT_TRUE(edges.trim(right, 0, 1, 1., arena, margin, trimmed));
+  EXPECT_NEAR(arena[w].b1, 0.5, 1e-9);
+  EXPECT_NEAR(arena[w].d1, std::sqrt(1.25), 1e-9);
+  EXPECT_FALSE(arena[w].exact1);
+  EXPECT_EQ(arena[w].b0, 0.);
+  EXPECT_NEAR(right.b0, 0.5, 1e-9);
+  EXPECT_FALSE(edges.is_removed(w));
+
+  // From the other side (halfedge 1, where x' = 1 - x): a source 0.1 from the
+  // edge at x = 0.2, nearer than the waiting window on all of [0, 0.5].
+  W other = window(0, 1, 0.8, -0.1, 0, 0, 1);
+  EXPECT_TRUE(edges.trim(other, 1, 0, 1., arena, margin, trimmed));
+  EXPECT_TRUE(edges.is_removed(w));
+  EXPECT_EQ(edges.after_propagation(w), Edge_windows<double>::Fate::release);
+  EXPECT_GT(trimmed, 2u);
+}
+
+// A propagated window stays on its edge to trim later arrivals, and is
+// cut in place; one beaten everywhere is freed at once.
+TEST(Edge_windows, a_propagated_window_still_trims_and_is_trimmed)
+{
+  Window_arena<double> arena;
+  Edge_windows<double> edges;
+  edges.reset(2);
+  std::size_t trimmed = 0;
+  Window_list list;
+  W first = window(0, 1, 0.5, -0.1, 0, 0, 1);
+  ASSERT_TRUE(edges.trim(first, 0, 1, 1., arena, margin, trimmed));
+  arena.push_back(list, first);
+  const Index w = list.tail;
+  edges.add(w, 0, 1);
+  EXPECT_EQ(edges.after_propagation(w), Edge_windows<double>::Fate::keep);
+
+  // Farther everywhere: removed by the propagated window.
+  W late = window(0.2, 0.8, 0.5, -0.1, 0.1, 0, 1);
+  EXPECT_FALSE(edges.trim(late, 0, 1, 1., arena, margin, trimmed));
+
+  // Nearer on the right end, from the other side: the propagated one is cut.
+  W near = window(0, 0.5, 0.1, -0.01, 0, 0, 1);   // above x = 0.9 in the first one's frame
+  EXPECT_TRUE(edges.trim(near, 1, 0, 1., arena, margin, trimmed));
+  // The tie of sqrt((x - 0.5)^2 + 0.01) and sqrt((x - 0.9)^2 + 0.0001).
+  EXPECT_NEAR(arena[w].b1, (0.56 - 0.0099) / 0.8, 1e-6);
+  EXPECT_EQ(arena[w].b0, 0.);
+  EXPECT_FALSE(edges.is_removed(w));
+}
+
+// Settling: a propagated window shorter everywhere than every distance to
+// come is reduced to its interval, which still cuts later arrivals there;
+// a waiting window, or one not below the bound, stays a window.
+TEST(Edge_windows, settled_windows_become_intervals_that_still_cut)
+{
+  Window_arena<double> arena;
+  Edge_windows<double> edges;
+  edges.reset(2);
+  std::size_t trimmed = 0;
+  Window_list list;
+  auto hold = [&](W w, Index h) {
+    EXPECT_TRUE(edges.trim(w, h, 1 - h, 1., arena, margin, trimmed));
+    arena.push_back(list, w);
+    edges.add(list.tail, h, 1 - h);
+    return list.tail;
+  };
+  const Index near = hold(window(0, 0.4, 0.2, -0.1, 0, 0, 1), 0);   // at most sqrt(0.05) = 0.224
+  const Index far = hold(window(0.6, 1, 0.8, -0.1, 0, 0, 1), 1);    // the mirror image, from the other side
+  const Index waiting = hold(window(0.5, 0.9, 0.7, -0.1, 0, 0, 1), 0);
+  edges.after_propagation(near);
+  edges.after_propagation(far);
+  edges.settle(0.3, arena, margin, [](Index) { return 1.; });
+  EXPECT_EQ(arena[waiting].b0, 0.5);   // untouched, still a window
+  EXPECT_FALSE(edges.is_removed(waiting));
+
+  // Any later window is at least 0.3 away: the settled [0, 0.4] cuts it there.
+  W late = window(0.1, 0.7, 0.4, -0.3, 0, 0, 1);
+  EXPECT_TRUE(edges.trim(late, 0, 1, 1., arena, margin, trimmed));
+  EXPECT_EQ(late.b0, 0.4);
+  EXPECT_FALSE(late.exact0);
+  W inside = window(0.6, 0.9, 0.5, -0.3, 0, 0, 1);   // from the other side: [0.1, 0.4] in halfedge 0's frame
+  EXPECT_FALSE(edges.trim(inside, 1, 0, 1., arena, margin, trimmed));
 }
 
 TEST(Window_trimming, identical_windows_keep_both)

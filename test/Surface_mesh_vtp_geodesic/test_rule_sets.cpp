@@ -111,14 +111,18 @@ TYPED_TEST(Rule_set, the_rule_switches_are_real)
   EXPECT_EQ(s.pruned_rule_3 > 0, Rules::rules_2_3);
   EXPECT_EQ(s.pruned_vertex_check > 0, Rules::checking_with_vertices);
   EXPECT_EQ(s.pruned_one_angle_one_split > 0, Rules::one_angle_one_split);
-  EXPECT_EQ(s.pruned_edge_trimming > 0, Rules::edge_trimming);
+  EXPECT_EQ(s.pruned_edge_trimming > 0, Rules::edge_trimming || Rules::pairwise_trimming);
 
   Geodesic<Vtp> reference(*m);
   reference.add_source(vertex_descriptor(0));
   reference.propagate();
   const vtp::Statistics& r = reference.statistics();
-  // Without VTP's rules more windows go on (trimming keeps every edge's windows, which may prune more).
+  // Without VTP's rules more windows go on, except with MMP's edge trimming, which cuts the windows
+  // still waiting where a later one is shorter (without that, 2.5 times VTP's windows on bunny00.off).
   if((!Rules::rule_1 || !Rules::rules_2_3) && !Rules::edge_trimming) EXPECT_GT(s.windows_propagated, r.windows_propagated);
+  if(Rules::edge_trimming) EXPECT_LT(s.windows_propagated, 1.4 * r.windows_propagated);
+  // Trimming on the overlaps adds to the pairwise checks.
+  if(Rules::pairwise_trimming) EXPECT_LE(s.windows_propagated, r.windows_propagated);
   if(Rules::exhaustive) EXPECT_LE(s.windows_propagated, r.windows_propagated);
   // The merger and the management change the order of windows, hence what is pruned.
   if(TypeParam::Merge::order_preserving || TypeParam::Management::face_sorted)

@@ -36,8 +36,13 @@ struct Vtp_pruning
   /// Chen-Han's one angle one split: the shortest path to the apex of a face
   /// through an edge seen so far bars longer windows' rays from crossing it
   static constexpr bool one_angle_one_split = false;
-  /// MMP's window trimming: every edge keeps the windows that reached it, and
-  /// overlapping windows are cut where their distances tie
+  /// MMP's window trimming as the pairwise check of Rules 2 and 3: two
+  /// windows of a list, or of two lists that merge, are cut where their
+  /// distances tie (needs `rules_2_3`)
+  static constexpr bool pairwise_trimming = false;
+  /// MMP's window trimming on every edge: each edge keeps the windows that
+  /// reached it, and a new window and the overlapping ones, waiting or
+  /// propagated, are cut where their distances tie (excludes `rules_2_3`)
   static constexpr bool edge_trimming = false;
   static const char* name() { return "vtp"; }
 };
@@ -100,8 +105,9 @@ struct Chen_han_pruning : Vtp_pruning
   VTP-MMP (Qin et al. 2016, Section 6.2): the vertex-sorted engine with the
   rule of the MMP algorithm (Surazhsky et al. 2005, Section 3.3 \cgalCite{sskgh-feagm-05}) instead of
   Rules 1-3 and checking with vertices: every edge keeps the windows that
-  reached it, and a new window and an overlapping one are trimmed where their
-  distances tie, a root of MMP's quadratic.  More memory, as in MMP.
+  reached it, and a new window and each overlapping one are trimmed where
+  their distances tie, a root of MMP's quadratic.  A window still waiting to
+  propagate is shortened, or removed, before it does.  More memory, as in MMP.
 */
 struct Mmp_trimming : Vtp_pruning
 {
@@ -115,12 +121,14 @@ struct Mmp_trimming : Vtp_pruning
 /*!
   \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
   VTP-Trimming (Qin et al. 2016, Section 6.2): `Vtp_pruning` with MMP's
-  window trimming (see `Mmp_trimming`) in place of Rules 2 and 3.
+  window trimming (see `Mmp_trimming`) in place of the pairwise checks of
+  Rules 2 and 3: where two windows propagated onto one edge overlap, in one
+  list or where two lists merge, each keeps the part where it is not the
+  longer one.  No edge keeps windows: VTP's memory (the paper's Table 3).
 */
 struct Vtp_trimming : Vtp_pruning
 {
-  static constexpr bool rules_2_3 = false;
-  static constexpr bool edge_trimming = true;
+  static constexpr bool pairwise_trimming = true;
   static const char* name() { return "trimming"; }
 };
 

@@ -14,6 +14,9 @@
 // bounds w's from below).  So w sends to AC only rays entering left of S and
 // to BC only rays entering right of it, Rule 1's cut with the occupant for
 // the list's best window.  A window entirely on one side of S keeps one child.
+// The windows of a list cross the face together (the vertex-sorted engine),
+// so each is cut against the occupant once the whole list has been seen:
+// the list's best window may take the angle over from the earlier ones.
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_ONE_ANGLE_ONE_SPLIT_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_ONE_ANGLE_ONE_SPLIT_H
@@ -35,16 +38,17 @@ struct Apex_occupant
   FT distance = internal::infinity<FT>();   // of the occupant's path to C
   FT point = FT(0);                         // S, where it enters the face
 
-  // Takes the window that sees C as `a` describes: returns whether its rays
-  // are to be cut at the returned point (false for a new occupant).
-  template <class Comparison>
-  std::pair<bool, FT> admit(const Apex_visibility<FT>& a, const Comparison& comparison)
+  // A window that sees C as `a` describes occupies the angle if it is shorter there.
+  void occupy(const Apex_visibility<FT>& a)
   {
-    if(a.distance < distance) {
-      distance = a.distance;
-      point = a.sp;
-      return std::make_pair(false, a.sp);
-    }
+    if(a.distance < distance) { distance = a.distance; point = a.sp; }
+  }
+
+  // Whether the rays of the window `a` describes are to be cut, and where:
+  // at the occupant's entry point, if the occupant is shorter at C.
+  template <class Comparison>
+  std::pair<bool, FT> barrier(const Apex_visibility<FT>& a, const Comparison& comparison) const
+  {
     return std::make_pair(comparison.shorter(distance, a.distance), point);
   }
 };

@@ -26,6 +26,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Edge_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
@@ -82,6 +83,8 @@ class Vertex_sorted_propagation
   typedef typename Traits::Wavefront_management Management;
   typedef internal::Window<FT> Window;
   typedef Compact_triangle_mesh<FT> Mesh;
+  // The edge-resident windows are freed by their edge, not by a merge.
+  static_assert(!(Rules::edge_trimming && Rules::rules_2_3), "edge trimming replaces Rules 2 and 3");
 
   // Which side of its input edge a list leaves through; it fixes where the
   // list goes in the list already waiting on the output edge.
@@ -137,10 +140,7 @@ public:
     m_geodesic_update.clear();
     m_emissions.clear();
     if(Rules::one_angle_one_split) m_occupants.assign(nh, Apex_occupant<FT>());
-    if(Rules::edge_trimming) {
-      m_edge_windows.resize(nh);
-      for(std::vector<Window>& e : m_edge_windows) e.clear();
-    }
+    if(Rules::edge_trimming) m_edge_windows.reset(nh);
     m_is_target.assign(nv, 0);
     m_targets_left = 0;
     for(Index t : request.stop_vertices)
@@ -182,6 +182,7 @@ public:
           ++m_epoch;
           visit_face(top.second);
           geodesic_update();
+          settle_edge_windows();
           if(stop_now()) return;
         }
       } else {
@@ -190,6 +191,7 @@ public:
           m_queue.pop();
           if(m_popped[top.second] || top.first > result.distance[top.second]) continue;
           pop_vertex(top.second);
+          settle_edge_windows();
           if(stop_now()) return;
         }
       }
@@ -207,9 +209,7 @@ public:
     const std::size_t per_face = m_visited.capacity() + m_visit_epoch.capacity() * sizeof(std::size_t);
     const std::size_t per_halfedge = m_pending.capacity() * sizeof(Window_list) + m_is_listed_pending.capacity() +
                                      m_pending_halfedges.capacity() * sizeof(Index);
-    std::size_t per_edge = m_occupants.capacity() * sizeof(Apex_occupant<FT>) +
-                           m_edge_windows.capacity() * sizeof(std::vector<Window>);
-    for(const std::vector<Window>& e : m_edge_windows) per_edge += e.capacity() * sizeof(Window);
+    const std::size_t per_edge = m_occupants.capacity() * sizeof(Apex_occupant<FT>) + m_edge_windows.memory_bytes();
     return per_vertex + per_face + per_halfedge + per_edge + m_arena.memory_bytes() +
            m_output.capacity() * sizeof(Window) + m_apex.capacity() * sizeof(Apex_visibility<FT>) +
            m_barrier.capacity() * sizeof(std::pair<bool, FT>);
@@ -282,6 +282,16 @@ private:
     cost += m_pending_halfedges.size();
     m_pending_halfedges.resize(kept);
     return bound;
+  }
+
+  // Edge trimming: the propagated windows of the edges that no distance to
+  // come can beat are reduced to their intervals (every so often, between pops).
+  void settle_edge_windows()
+  {
+    if(!Rules::edge_trimming || !m_edge_windows.wants_settling()) return;
+    std::size_t cost = 0;
+    const FT bound = wavefront_lower_bound(cost);
+    m_edge_windows.settle(bound, m_arena, m_margin, [this](Index h) { return m_mesh.length[h]; });
   }
 
   bool targets_are_final(const std::vector<Index>& targets, const FT& bound) const
@@ -452,6 +462,7 @@ private:
     const Index vc = m_mesh.origin[hp];
     const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
     m_secondary = m_visit_epoch[face_of(h)] != m_epoch;
+    if(Rules::edge_trimming) drop_removed_windows(list);
     if(m_record)
       for(Index i = list.head; i != null_index; i = m_arena[i].next) m_record->add(h, m_arena[i]);
 
@@ -484,9 +495,13 @@ private:
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
       if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; }
-      if(Rules::one_angle_one_split) m_barrier.push_back(m_occupants[h].admit(a, m_margin));
+      if(Rules::one_angle_one_split) m_occupants[h].occupy(a);
     }
     update_distance(vc, best, best_source);
+    // One angle one split: the windows of a list cross the face together, so
+    // the occupant is the shortest to C of those seen so far, this list's included.
+    if(Rules::one_angle_one_split)
+      for(const Apex_visibility<FT>& a : m_apex) m_barrier.push_back(m_occupants[h].barrier(a, m_margin));
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
@@ -532,7 +547,29 @@ private:
     }
     m_apex.clear();
     m_barrier.clear();
-    m_arena.release_list(list);
+    if(Rules::edge_trimming) leave_to_edge(list);
+    else m_arena.release_list(list);
+  }
+
+  // Edge trimming: windows removed by a later, shorter one while they waited.
+  void drop_removed_windows(Window_list& list)
+  {
+    for(Index i = list.head; i != null_index;) {
+      const Index next = m_arena[i].next;
+      if(m_edge_windows.is_removed(i)) {
+        m_arena.unlink(list, i);
+        m_edge_windows.after_propagation(i);
+        m_arena.release(i);
+      }
+      i = next;
+    }
+  }
+
+  // Edge trimming: propagated windows stay on their edge to trim later ones.
+  void leave_to_edge(Window_list& list)
+  {
+    for(Index i = list.head; i != null_index; i = m_arena[i].next) m_edge_windows.after_propagation(i);
+    list = Window_list();
   }
 
   // The output frame of the left (AC, origin A) or right (CB, origin C) edge
@@ -645,43 +682,24 @@ private:
     push_checked(n);
   }
 
-  // MMP's window trimming: the windows that reached the edge of `target`
-  // (from either side, in the frame of its lower halfedge) and the new
-  // window `n` (in the frame of target) are trimmed against each other.  The
-  // kept copies only serve the trimming: windows already waiting or
-  // propagated are not changed, so some overlap survives (MMP updates them).
+  // MMP's window trimming: the new window `n` (in the frame of target),
+  // the windows its edge holds and those of the list being built for target
+  // (not yet in the edge's list) are trimmed against each other.
   bool survives_trimming(Window& n, Index target)
   {
-    const Index opposite = m_mesh.opposite_halfedge[target];
-    const bool lower = opposite == null_index || target < opposite;
-    const FT L = m_mesh.length[target];
-    std::vector<Window>& kept = m_edge_windows[lower ? target : opposite];
-    Window c = n;
-    if(!lower) mirror(c, L);
-    const FT c0 = c.b0, c1 = c.b1;
-    for(std::size_t i = 0; i < kept.size();) {
-      const Pair_outcome o = trim_window_pair(kept[i], c, m_margin);
-      if(o == Pair_outcome::second_removed) { ++m_stats->pruned_edge_trimming; return false; }
-      if(o == Pair_outcome::first_removed) { kept[i] = kept.back(); kept.pop_back(); continue; }
-      ++i;
+    std::size_t& trimmed = m_stats->pruned_edge_trimming;
+    if(!m_edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.length[target], m_arena, m_margin, trimmed))
+      return false;
+    for(std::size_t k = 0; k < m_output.size();) {
+      const FT b0 = m_output[k].b0, b1 = m_output[k].b1, n0 = n.b0, n1 = n.b1;
+      const Pair_outcome o = trim_window_pair(m_output[k], n, m_margin);
+      if(o == Pair_outcome::second_removed) { ++trimmed; return false; }
+      if(n.b0 != n0 || n.b1 != n1) ++trimmed;
+      if(o == Pair_outcome::first_removed) { ++trimmed; m_output.erase(m_output.begin() + k); continue; }
+      if(m_output[k].b0 != b0 || m_output[k].b1 != b1) ++trimmed;
+      ++k;
     }
-    kept.push_back(c);
-    if(c.b0 == c0 && c.b1 == c1) return true;
-    ++m_stats->pruned_edge_trimming;
-    // Move the ends that were cut, and only those, back into the frame of target.
-    const bool cut_start = lower ? c.b0 != c0 : c.b1 != c1, cut_end = lower ? c.b1 != c1 : c.b0 != c0;
-    if(cut_start) { n.b0 = lower ? c.b0 : L - c.b1; n.d0 = distance_to_source(n, n.b0); n.exact0 = false; }
-    if(cut_end) { n.b1 = lower ? c.b1 : L - c.b0; n.d1 = distance_to_source(n, n.b1); n.exact1 = false; }
     return true;
-  }
-
-  // The same window in the frame of the opposite halfedge of an edge of length L.
-  static void mirror(Window& w, const FT& L)
-  {
-    const FT b0 = L - w.b1, b1 = L - w.b0, d0 = w.d1;
-    w.b0 = b0; w.b1 = b1;
-    w.d1 = w.d0; w.d0 = d0;
-    w.px = L - w.px; w.py = -w.py;
   }
 
   // A window is dropped if it is both short on its edge and thin as seen
@@ -704,13 +722,26 @@ private:
 
   bool is_beyond_maximum_distance(const Window& w) const { return nearest_distance(w) > m_maximum_distance; }
 
+  // The pairwise check of Rules 2 and 3, or, for two windows that overlap,
+  // MMP's trimming in its place (VTP-Trimming).
+  Pair_outcome check_pair(Window& a, Window& b)
+  {
+    if(!Rules::pairwise_trimming || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
+      return check_window_pair(a, b, m_margin);
+    { const Pair_outcome c = check_window_pair(a, b, m_margin); if(c != Pair_outcome::keep_both) return c; }
+    const FT a0 = a.b0, a1 = a.b1, b0 = b.b0, b1 = b.b1;
+    const Pair_outcome o = trim_window_pair(a, b, m_margin);
+    if(o != Pair_outcome::keep_both || a.b0 != a0 || a.b1 != a1 || b.b0 != b0 || b.b1 != b1) ++m_stats->pruned_edge_trimming;
+    return o;
+  }
+
   // Rule 2: compare the new window with the last one kept, and go back
   // while the last one is removed.
   void push_checked(Window& n)
   {
     if(!Rules::rules_2_3) { m_output.push_back(n); return; }
     while(!m_output.empty()) {
-      const Pair_outcome r = check_window_pair(m_output.back(), n, m_margin);
+      const Pair_outcome r = check_pair(m_output.back(), n);
       if(r == Pair_outcome::second_removed) { ++m_stats->pruned_rule_2; return; }
       if(r == Pair_outcome::keep_both) break;
       m_output.pop_back();
@@ -722,7 +753,7 @@ private:
     const std::size_t reach = Rules::exhaustive ? m_output.size() : pairwise_reach;
     const std::size_t first = m_output.size() > reach + 1 ? m_output.size() - reach - 1 : 0;
     for(std::size_t k = first; k + 1 < m_output.size(); ++k) {
-      const Pair_outcome r = check_window_pair(m_output[k], n, m_margin);
+      const Pair_outcome r = check_pair(m_output[k], n);
       if(r == Pair_outcome::second_removed) { ++m_stats->pruned_rule_2; return; }
       if(r == Pair_outcome::first_removed) { m_output.erase(m_output.begin() + k); --k; }
     }
@@ -736,7 +767,10 @@ private:
   {
     if(m_output.empty()) return;
     Window_list incoming;
-    for(const Window& w : m_output) m_arena.push_back(incoming, w);
+    for(const Window& w : m_output) {
+      m_arena.push_back(incoming, w);
+      if(Rules::edge_trimming) m_edge_windows.add(incoming.tail, target, m_mesh.opposite_halfedge[target]);
+    }
     m_output.clear();
 
     if(m_visited[face_of(target)]) {
@@ -766,7 +800,7 @@ private:
     if(Rules::exhaustive) { merge_checking_all_pairs(l, r); return; }
     Index i = l.tail, j = r.head;
     while(i != null_index && j != null_index) {
-      const Pair_outcome o = check_window_pair(m_arena[i], m_arena[j], m_margin);
+      const Pair_outcome o = check_pair(m_arena[i], m_arena[j]);
       if(o == Pair_outcome::keep_both) break;
       ++m_stats->pruned_rule_3;
       if(o == Pair_outcome::second_removed) {
@@ -823,7 +857,7 @@ private:
       bool j_removed = false;
       for(Index i = l.head; i != null_index && !j_removed;) {
         const Index next_i = m_arena[i].next;
-        const Pair_outcome o = check_window_pair(m_arena[i], m_arena[j], m_margin);
+        const Pair_outcome o = check_pair(m_arena[i], m_arena[j]);
         if(o == Pair_outcome::first_removed) { m_arena.unlink(l, i); m_arena.release(i); ++m_stats->pruned_rule_3; }
         else if(o == Pair_outcome::second_removed) { m_arena.unlink(r, j); m_arena.release(j); ++m_stats->pruned_rule_3; j_removed = true; }
         i = next_i;
@@ -880,7 +914,7 @@ private:
   std::deque<std::pair<Index, Window_list> > m_geodesic_update;
   std::vector<Index> m_emissions;
   std::vector<Apex_occupant<FT> > m_occupants;             // one angle one split, per halfedge
-  std::vector<std::vector<Window> > m_edge_windows;        // window trimming, per edge (lower halfedge)
+  Edge_windows<FT> m_edge_windows;                         // edge trimming (VTP-MMP)
 
   // Scratch buffers, kept to avoid allocations in the hot loop.
   std::vector<std::pair<Index, Pencil> > m_visibility;
