@@ -234,7 +234,7 @@ TEST(Edge_windows, a_waiting_window_shrinks_where_a_new_one_is_shorter)
   ASSERT_TRUE(edges.trim(waiting, 0, 1, 1., arena, margin, trimmed));
   arena.push_back(list, waiting);
   const Index w = list.tail;
-  edges.add(w, 0, 1);
+  edges.add(w, arena[w], 0, 1, 1.);
 
   // From below 1, on the same side: the two tie at x = 0.5.
   W right = window(0, 1, 1, -1, 0, 0, 1);
@@ -268,7 +268,7 @@ TEST(Edge_windows, a_propagated_window_still_trims_and_is_trimmed)
   ASSERT_TRUE(edges.trim(first, 0, 1, 1., arena, margin, trimmed));
   arena.push_back(list, first);
   const Index w = list.tail;
-  edges.add(w, 0, 1);
+  edges.add(w, arena[w], 0, 1, 1.);
   EXPECT_EQ(edges.after_propagation(w), Edge_windows<double>::Fate::keep);
 
   // Farther everywhere: removed by the propagated window.
@@ -297,7 +297,7 @@ TEST(Edge_windows, settled_windows_become_intervals_that_still_cut)
   auto hold = [&](W w, Index h) {
     EXPECT_TRUE(edges.trim(w, h, 1 - h, 1., arena, margin, trimmed));
     arena.push_back(list, w);
-    edges.add(list.tail, h, 1 - h);
+    edges.add(list.tail, w, h, 1 - h, 1.);
     return list.tail;
   };
   const Index near = hold(window(0, 0.4, 0.2, -0.1, 0, 0, 1), 0);   // at most sqrt(0.05) = 0.224
@@ -305,7 +305,7 @@ TEST(Edge_windows, settled_windows_become_intervals_that_still_cut)
   const Index waiting = hold(window(0.5, 0.9, 0.7, -0.1, 0, 0, 1), 0);
   edges.after_propagation(near);
   edges.after_propagation(far);
-  edges.settle(0.3, arena, margin, [](Index) { return 1.; });
+  edges.settle(0.3, arena, margin);
   EXPECT_EQ(arena[waiting].b0, 0.5);   // untouched, still a window
   EXPECT_FALSE(edges.is_removed(waiting));
 

@@ -79,6 +79,7 @@ public:
     m_edges.resize(number_of_halfedges);
     for(std::vector<Entry>& e : m_edges) e.clear();
     m_state.clear();
+    m_listed.assign(number_of_halfedges, 0);
     m_in_use.clear();
     m_windows = 0;
     m_windows_after_settling = 0;
@@ -107,6 +108,10 @@ public:
         else if(end_inside) { n.b1 = l; n.d1 = distance_to_source(n, l); n.exact1 = false; ++trimmed; }
         continue;
       }
+      // Most windows of an edge are elsewhere on it: their cached intervals
+      // spare the look-up (a window missed by rounding is only trimmed less).
+      const bool same_side = static_cast<std::size_t>(h) == edge;
+      if(!(kept[i].l < (same_side ? n.b1 : L - n.b0)) || !(kept[i].r > (same_side ? n.b0 : L - n.b1))) { ++i; continue; }
       Window& w = arena[kept[i].window];
       const FT b0 = w.b0, b1 = w.b1, n0 = n.b0, n1 = n.b1;
       const Pair_outcome o = kept[i].halfedge == h ? trim_window_pair(w, n, comparison)
@@ -121,51 +126,52 @@ public:
         --m_windows;
         continue;
       }
-      if(w.b0 != b0 || w.b1 != b1) ++trimmed;
+      if(w.b0 != b0 || w.b1 != b1) { ++trimmed; cache(kept[i], w, edge, L); }
       ++i;
     }
     return true;
   }
 
-  // The window `i` of the arena went on halfedge h (after `trim`).
-  void add(Index i, Index h, Index opposite)
+  // The window `i` of the arena, `w`, went on halfedge h of an edge of length L (after `trim`).
+  void add(Index i, const Window& w, Index h, Index opposite, const FT& L)
   {
     if(static_cast<std::size_t>(i) >= m_state.size()) m_state.resize(2 * static_cast<std::size_t>(i) + 16, State::gone);
     m_state[i] = State::live;
     const std::size_t edge = edge_of(h, opposite);
-    if(m_edges[edge].empty()) m_in_use.push_back(static_cast<Index>(edge));
-    m_edges[edge].push_back(Entry{ FT(0), FT(0), i, h });
+    if(!m_listed[edge]) { m_listed[edge] = 1; m_in_use.push_back(static_cast<Index>(edge)); }
+    m_edges[edge].push_back(Entry{ FT(0), FT(0), FT(0), i, h });
+    cache(m_edges[edge].back(), w, edge, L);
     ++m_windows;
   }
 
-  // Whether enough windows came since the last `settle` to pay for another
-  // (the number held then, at least: each sweep is paid by as many additions).
-  bool wants_settling() const { return m_windows > 2 * m_windows_after_settling + 4096; }
+  // Whether enough windows came since the last `settle` to pay for another:
+  // twice the number held then, so that each sweep (of the windows held and
+  // of the wavefront, for its bound) is paid by as many additions.
+  bool wants_settling() const { return m_windows > 3 * m_windows_after_settling + 16384; }
 
   // Settles the propagated windows shorter, by the margin, than `bound`
   // everywhere: no distance from now on is below `bound`.  L gives an
   // edge's length from its lower halfedge.
-  template <class Comparison, class Length>
-  void settle(const FT& bound, Window_arena<FT>& arena, const Comparison& comparison, const Length& L)
+  template <class Comparison>
+  void settle(const FT& bound, Window_arena<FT>& arena, const Comparison& comparison)
   {
     std::size_t kept_edges = 0;
     for(Index edge : m_in_use) {
       std::vector<Entry>& entries = m_edges[edge];
-      bool settled = false;
+      bool settled = false, holds_windows = false;
       for(Entry& e : entries) {
-        if(e.window == null_index || m_state[e.window] != State::propagated) continue;
-        const Window& w = arena[e.window];
-        if(!comparison.shorter((std::max)(w.distance_at_b0(), w.distance_at_b1()), bound)) continue;
-        e.l = e.halfedge == edge ? w.b0 : L(edge) - w.b1;
-        e.r = e.halfedge == edge ? w.b1 : L(edge) - w.b0;
-        m_state[e.window] = State::gone;
+        if(e.window == null_index) continue;
+        if(m_state[e.window] != State::propagated) { holds_windows = true; continue; }
+        if(!comparison.shorter(e.longest, bound)) { holds_windows = true; continue; }
+        m_state[e.window] = State::gone;   // [e.l, e.r] stays
         arena.release(e.window);
         e.window = null_index;
         --m_windows;
         settled = true;
       }
       if(settled) merge_settled(entries);
-      if(!entries.empty()) m_in_use[kept_edges++] = edge;
+      if(holds_windows) m_in_use[kept_edges++] = edge;   // only settled intervals left: nothing to sweep
+      else m_listed[edge] = 0;
     }
     m_in_use.resize(kept_edges);
     m_windows_after_settling = m_windows;
@@ -186,7 +192,7 @@ public:
 
   std::size_t memory_bytes() const
   {
-    std::size_t bytes = m_edges.capacity() * sizeof(std::vector<Entry>) + m_state.capacity() +
+    std::size_t bytes = m_edges.capacity() * sizeof(std::vector<Entry>) + m_state.capacity() + m_listed.capacity() +
                         m_in_use.capacity() * sizeof(Index);
     for(const std::vector<Entry>& e : m_edges) bytes += e.capacity() * sizeof(Entry);
     return bytes;
@@ -197,10 +203,19 @@ private:
 
   struct Entry
   {
-    FT l, r;          // a settled interval, in the frame of the lower halfedge
+    FT l, r;          // the interval, in the frame of the lower halfedge
+    FT longest;       // the window's largest distance on it
     Index window;     // in the arena, or null_index: settled
     Index halfedge;   // whose frame the window is in
   };
+
+  static void cache(Entry& e, const Window& w, std::size_t edge, const FT& L)
+  {
+    const bool same_side = static_cast<std::size_t>(e.halfedge) == edge;
+    e.l = same_side ? w.b0 : L - w.b1;
+    e.r = same_side ? w.b1 : L - w.b0;
+    e.longest = (std::max)(w.distance_at_b0(), w.distance_at_b1());
+  }
 
   // Unites the settled intervals of an edge that overlap or touch.
   static void merge_settled(std::vector<Entry>& entries)
@@ -233,7 +248,8 @@ private:
 
   std::vector<std::vector<Entry> > m_edges;   // per edge, at its lower halfedge
   std::vector<State> m_state;                 // per arena slot
-  std::vector<Index> m_in_use;                // the edges holding something
+  std::vector<unsigned char> m_listed;        // per edge: in m_in_use
+  std::vector<Index> m_in_use;                // every edge holding windows, and maybe others
   std::size_t m_windows = 0;                  // held, not settled
   std::size_t m_windows_after_settling = 0;
 };

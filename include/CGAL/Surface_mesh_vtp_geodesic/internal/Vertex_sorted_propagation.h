@@ -291,7 +291,7 @@ private:
     if(!Rules::edge_trimming || !m_edge_windows.wants_settling()) return;
     std::size_t cost = 0;
     const FT bound = wavefront_lower_bound(cost);
-    m_edge_windows.settle(bound, m_arena, m_margin, [this](Index h) { return m_mesh.length[h]; });
+    m_edge_windows.settle(bound, m_arena, m_margin);
   }
 
   bool targets_are_final(const std::vector<Index>& targets, const FT& bound) const
@@ -769,7 +769,8 @@ private:
     Window_list incoming;
     for(const Window& w : m_output) {
       m_arena.push_back(incoming, w);
-      if(Rules::edge_trimming) m_edge_windows.add(incoming.tail, target, m_mesh.opposite_halfedge[target]);
+      if(Rules::edge_trimming)
+        m_edge_windows.add(incoming.tail, w, target, m_mesh.opposite_halfedge[target], m_mesh.length[target]);
     }
     m_output.clear();
 
