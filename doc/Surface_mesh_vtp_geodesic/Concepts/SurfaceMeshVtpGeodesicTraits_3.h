@@ -46,14 +46,14 @@ public:
   /// The pruning rule set tag, one of (in `CGAL::Surface_mesh_vtp_geodesics_3`)
   /// - `Vtp_pruning`: VTP, the default;
   /// - `Chen_han_pruning`: VTP-CH, one angle one split and checking with vertices (ICH's rules);
-  /// - `Mmp_trimming`: VTP-MMP, MMP's window trimming alone;
-  /// - `Vtp_trimming`: VTP-Trimming, Rule 1, checking with vertices and window trimming;
+  /// - `Mmp_trimming`: VTP-MMP, MMP's window trimming on every edge alone;
+  /// - `Vtp_trimming`: VTP-Trimming, VTP with MMP's trimming where two windows overlap;
   /// - `Exhaustive_pruning`: VTP-Exhaustive, the pairwise checks on every pair;
   /// - `Without_rule_1_pruning` and `Without_rules_2_3_pruning`: the ablations of the paper's Fig. 12.
   ///
   /// Each derives from `Vtp_pruning` and has the `static constexpr bool` switches
-  /// `rule_1`, `rules_2_3`, `exhaustive`, `checking_with_vertices`, `one_angle_one_split`
-  /// and `edge_trimming`, and a `static const char* name()`. The class checks at compile
+  /// `rule_1`, `rules_2_3`, `exhaustive`, `checking_with_vertices`, `one_angle_one_split`,
+  /// `pairwise_trimming` and `edge_trimming`, and a `static const char* name()`. The class checks at compile
   /// time that `rule_1` is a `const bool`. Every rule set gives the same distances; they
   /// differ in windows propagated, memory and time (see the manual, "Choosing a Rule Set
   /// and a Kernel").
