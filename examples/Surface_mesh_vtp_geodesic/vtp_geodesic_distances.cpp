@@ -1,7 +1,7 @@
 // Command-line tool: exact geodesic distances on a triangle mesh from sources
 // anywhere on the surface, with shortest paths, isolines and a coloured PLY.
 //
-//   vtp_geodesic_distances [MESH] [--source S]... [--max-distance D] [--target V]...
+//   vtp_geodesic_distances [MESH] [--source S]... [--max-distance D] [--target V]... [--approximate EPS]
 //                          [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]
 //                          [--output FILE] [--output-ply FILE] [--stats]
 //   vtp_geodesic_distances [MESH] --check
@@ -29,6 +29,9 @@
 //                     unreachable); on standard output if no other output is asked
 // --output-ply FILE   the mesh with properties "distance" (-1 where unreachable),
 //                     "source" (nearest source, -1 where unreachable) and a colour ramp
+// --approximate EPS   the approximation algorithm (Surazhsky et al. 2005, Section 4):
+//                     every distance D~ is at most the exact D and D - D~ <= EPS D~;
+//                     0 is the exact algorithm
 // --rules R           the pruning rule set: vtp (default), chen-han, mmp, trimming, exhaustive,
 //                     no-rule-1, no-rules-2-3
 // --merge M           the secondary merger: order-free (default, VTP) or order-preserving (OPVTP)
@@ -92,7 +95,7 @@ const char* const usage =
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
   "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3]\n"
   "         [--merge order-free|order-preserving] [--management vertex|face]\n"
-  "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--stats]\n"
+  "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--approximate EPS] [--stats]\n"
   "       vtp_geodesic_distances [MESH] --check\n";
 
 const long long max_isolines = 10000;
@@ -155,6 +158,7 @@ struct Options
   std::string mesh = SMVG_DEFAULT_MESH;
   std::vector<Source_argument> sources;
   double max_distance = std::numeric_limits<double>::infinity();
+  double approximate = 0;
   std::vector<long long> targets;
   bool has_path_to = false;
   long long path_to = 0;
@@ -265,7 +269,7 @@ Options parse(int argc, char** argv)
   bool mesh_given = false;
   const std::set<std::string> valued = { "--source", "--output", "--max-distance", "--target", "--path-to",
                                          "--path-output", "--isolines", "--isolines-output", "--output-ply",
-                                         "--rules", "--merge", "--management", "--kernel" };
+                                         "--rules", "--merge", "--management", "--kernel", "--approximate" };
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool known = valued.count(a) || a == "--stats" || a == "--check";
@@ -298,6 +302,9 @@ Options parse(int argc, char** argv)
       } else if(a == "--path-to") {
         o.path_to = parse_index(value, a, "a vertex index");
         o.has_path_to = true;
+      } else if(a == "--approximate") {
+        o.approximate = parse_number(value, a);
+        if(!(o.approximate >= 0)) fail("--approximate takes a non-negative number, not '" + value + "'");
       } else if(a == "--isolines") {
         long long n;
         if(!parse_integer(value, n) || n < 1 || n > max_isolines)
@@ -510,11 +517,14 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
   const std::vector<vertex_descriptor> no_targets;
   geodesic.propagate(vtp::maximum_distance(FT(options.max_distance))
                        .stop_vertices(full_field ? no_targets : targets)
-                       .record_windows(need_windows));
+                       .record_windows(need_windows)
+                       .approximation(options.approximate));
   const CGAL::Surface_mesh_vtp_geodesics_3::Statistics& s = geodesic.statistics();
 
+  double max_error_bound = 0;
   for(vertex_descriptor v : indices.file_vertices()) {
     const double d = distance(geodesic, v);
+    max_error_bound = (std::max)(max_error_bound, CGAL::to_double(geodesic.error_bound(v)));
     r.distance.push_back(d);
     r.nearest_source.push_back(label(geodesic.nearest_source(v)));
     if(!std::isinf(d)) r.max_distance = (std::max)(r.max_distance, d);
@@ -544,7 +554,8 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
                   "\"pruned_rule_1\": %zu, \"pruned_rule_2\": %zu, \"pruned_rule_3\": %zu, "
                   "\"pruned_one_angle_one_split\": %zu, \"pruned_edge_trimming\": %zu, "
                   "\"pruned_vertex_check\": %zu, \"pseudo_source_emissions\": %zu, "
-                  "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
+                  "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu, "
+                  "\"approximation\": %.17g, \"merged_windows\": %zu, \"max_error_bound\": %.17g}\n",
                   options.kernel.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(),
                   indices.number_of_vertices(), file.file_faces.size(), geodesic.sources().size(), targets.size(),
                   full_field || targets.empty() ? "false" : "true",
@@ -552,7 +563,8 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
                   s.windows_propagated, s.peak_live_windows, s.recorded_windows, s.vertices_popped,
                   s.pruned_rule_1, s.pruned_rule_2, s.pruned_rule_3, s.pruned_one_angle_one_split,
                   s.pruned_edge_trimming, s.pruned_vertex_check,
-                  s.pseudo_source_emissions, s.unreachable_vertices, r.max_distance, geodesic.memory_bytes());
+                  s.pseudo_source_emissions, s.unreachable_vertices, r.max_distance, geodesic.memory_bytes(),
+                  options.approximate, s.merged_windows, max_error_bound);
     r.stats = "{\"mesh\": " + json_string(options.mesh) + buffer;
   }
 }

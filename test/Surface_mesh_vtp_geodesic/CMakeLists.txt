@@ -37,6 +37,7 @@ if(TARGET vtp_geodesic_distances)
   add_dependencies(test_surface_queries vtp_geodesic_distances)
 endif()
 smvg_add_gtest(test_graph_models unit)
+smvg_add_gtest(test_approximation unit)
 if(TARGET vtp_migrating_from_smsp)
   # It runs the example rewritten from SMSP's and compares its files with SMSP.
   set(migrating_work_dir ${CMAKE_CURRENT_BINARY_DIR}/migrating_from_smsp)
@@ -84,7 +85,7 @@ if(TARGET vtp_geodesic_distances)
                      edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output
                      option_values max_distance_inf output_is_input output_twice all_or_nothing standard_output
                      stats_json answer_non_manifold_vertices answer_flipped_face answer_formats answer_components
-                     good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets
+                     good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets approximate
                      rules_unknown good_run_rule_sets kernel_unknown good_run_kernels)
   foreach(input ${SMVG_REFUSED_INPUTS})
     list(APPEND SMVG_CLI_CASES refuse_${input})

@@ -41,6 +41,8 @@ struct Statistics
   std::size_t pruned_beyond_maximum_distance = 0;
   /// windows too thin to carry a path (see the traits' tolerances)
   std::size_t dropped_degenerate = 0;
+  /// merges of two adjacent windows into one (approximation mode only)
+  std::size_t merged_windows = 0;
   /// windows kept for queries at surface points (see `record_windows`)
   std::size_t recorded_windows = 0;
   /// largest number of windows alive at once

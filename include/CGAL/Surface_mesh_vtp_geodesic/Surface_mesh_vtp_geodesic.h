@@ -311,16 +311,38 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`true`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{approximation}
+  ///     \cgalParamDescription{the relative error bound `epsilon_rel` of the approximation algorithm
+  ///                           (Surazhsky et al. 2005, Section 4): adjacent windows are merged while the
+  ///                           accumulated error stays within `epsilon_rel` times the distance; every
+  ///                           vertex distance is then a lower bound `D~ <= D` with
+  ///                           `D - D~ <= epsilon_rel * D~` (see `error_bound()`); `0` is exact}
+  ///     \cgalParamType{`double`, finite and `>= 0`}
+  ///     \cgalParamDefault{`0`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{approximation_local_share}
+  ///     \cgalParamDescription{the share of `epsilon_rel` one merge may use}
+  ///     \cgalParamType{`double` in `(0, 1]`}
+  ///     \cgalParamDefault{`0.1`}
+  ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {
     namespace vtp_np = Surface_mesh_vtp_geodesics_3::internal_np;
+    const double epsilon = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::approximation), 0.);
+    const double share = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::approximation_local_share), 0.1);
+    if(!(epsilon >= 0.) || !(epsilon < std::numeric_limits<double>::infinity()))
+      throw std::invalid_argument("Surface_mesh_vtp_geodesic: approximation(epsilon_rel) needs a finite epsilon_rel >= 0");
+    if(!(share > 0.) || !(share <= 1.))
+      throw std::invalid_argument("Surface_mesh_vtp_geodesic: approximation_local_share(s) needs 0 < s <= 1");
     m_request.maximum_distance = internal_length(parameters::choose_parameter(
       parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()));
     m_request.record_windows = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::record_windows), true);
     m_request.stop_vertices.clear();
     add_stop_vertices(parameters::get_parameter(np, vtp_np::stop_vertices));
+    m_request.approximation.epsilon = FT(epsilon);
+    m_request.approximation.local_share = FT(share);
 
     const auto start = std::chrono::steady_clock::now();
     m_statistics = Statistics();
@@ -360,6 +382,15 @@ public:
     const Point_source p = query_point(location);
     if(p.is_vertex()) return user_length(m_result.distance[p.vertex]);
     return user_length(field().distance(p.face, p.barycentric));
+  }
+
+  /// How far below the exact distance `distance(v)` may be: `0` for the exact
+  /// algorithm; with `approximation(epsilon_rel)`, at most `epsilon_rel * distance(v)`
+  /// (the error the merges that led to `v` accumulated, up to rounding).
+  FT error_bound(vertex_descriptor v) const
+  {
+    check_up_to_date();
+    return user_length(m_result.error_bound[index(v)]);
   }
 
   /// The position in `sources()` of the source nearest to `v` (a geodesic

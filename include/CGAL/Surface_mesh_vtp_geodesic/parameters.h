@@ -19,6 +19,8 @@ namespace internal_np {
 enum maximum_distance_t { maximum_distance };
 enum stop_vertices_t { stop_vertices };
 enum record_windows_t { record_windows };
+enum approximation_t { approximation };
+enum approximation_local_share_t { approximation_local_share };
 } // namespace internal_np
 
 // CGAL's parameter pack, plus member functions for the parameters above.
@@ -39,6 +41,12 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 
   Named_function_parameters<bool, internal_np::record_windows_t, self> record_windows(bool b) const
   { return Named_function_parameters<bool, internal_np::record_windows_t, self>(b, *this); }
+
+  Named_function_parameters<double, internal_np::approximation_t, self> approximation(double epsilon_rel) const
+  { return Named_function_parameters<double, internal_np::approximation_t, self>(epsilon_rel, *this); }
+
+  Named_function_parameters<double, internal_np::approximation_local_share_t, self> approximation_local_share(double share) const
+  { return Named_function_parameters<double, internal_np::approximation_local_share_t, self>(share, *this); }
 };
 
 namespace parameters {
@@ -78,6 +86,33 @@ inline Named_function_parameters<bool, internal_np::record_windows_t>
 record_windows(bool b)
 {
   return Named_function_parameters<bool, internal_np::record_windows_t>(b);
+}
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  The approximation algorithm of Surazhsky et al. (2005, Section 4):
+  adjacent windows on an edge are merged before they are propagated while
+  the accumulated error stays within `epsilon_rel` times the distance.
+  Every vertex distance `D~` then satisfies `D~ <= D` and
+  `D - D~ <= epsilon_rel * D~` (up to rounding), where `D` is the exact
+  distance.  `0` (the default) is the exact algorithm.
+*/
+inline Named_function_parameters<double, internal_np::approximation_t>
+approximation(double epsilon_rel)
+{
+  return Named_function_parameters<double, internal_np::approximation_t>(epsilon_rel);
+}
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  The share of `approximation(epsilon_rel)` one merge may use (the paper's
+  local error bound, which leaves room for merges far from the sources).
+  Default: `0.1`.
+*/
+inline Named_function_parameters<double, internal_np::approximation_local_share_t>
+approximation_local_share(double share)
+{
+  return Named_function_parameters<double, internal_np::approximation_local_share_t>(share);
 }
 
 } // namespace parameters

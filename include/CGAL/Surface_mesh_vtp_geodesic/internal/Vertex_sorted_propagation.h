@@ -35,6 +35,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_window_trimming.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Window_merging.h>
 
 #include <CGAL/number_type_basic.h>
 #include <CGAL/number_utils.h>
@@ -60,6 +61,7 @@ struct Propagation_request
   FT maximum_distance = internal::infinity<FT>();
   std::vector<Index> stop_vertices;   // stop once these are final; empty: run to the end
   bool record_windows = true;         // keep what surface queries need
+  Merging_tolerance<FT> approximation;   // epsilon 0: exact
 };
 
 // What it gives: every finite distance is exact, and no distance above
@@ -70,6 +72,7 @@ struct Propagation_result
 {
   std::vector<FT> distance;
   std::vector<Index> nearest_source;   // position in the request's sources
+  std::vector<FT> error_bound;         // how far below the true distance each may be (0 when exact)
   FT exact_bound = internal::infinity<FT>();
   Recorded_windows<FT> windows;        // empty unless requested
 };
@@ -114,9 +117,13 @@ public:
     m_maximum_distance = request.maximum_distance;
     m_distance = &result.distance;
     m_nearest_source = &result.nearest_source;
+    m_error = &result.error_bound;
+    m_approximation = request.approximation;
+    m_approximation.rounding = FT(8 * DBL_EPSILON * relative_precision<FT>());
     m_stats = &stats;
     result.distance.assign(nv, infinity());
     result.nearest_source.assign(nv, null_index);
+    result.error_bound.assign(nv, FT(0));
     result.exact_bound = m_maximum_distance;
     m_record = request.record_windows ? &result.windows : nullptr;
     if(m_record) m_record->reset(nh);
@@ -152,9 +159,9 @@ public:
       const Index label = static_cast<Index>(i);
       if(s.is_vertex()) {
         m_emits[s.vertex] = 1;
-        update_distance(s.vertex, FT(0), label);
+        update_distance(s.vertex, FT(0), label, FT(0));
       } else {
-        for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, FT(0), label); });
+        for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, FT(0), label, FT(0)); });
       }
     }
 
@@ -219,12 +226,13 @@ private:
   // ------------------------------------------------------------------
   // Vertices, faces, queues
 
-  void update_distance(Index v, const FT& d, Index source)
+  void update_distance(Index v, const FT& d, Index source, const FT& error)
   {
     FT& dv = (*m_distance)[v];
     if(!(d < dv) || d > m_maximum_distance) return;
     dv = d;
     (*m_nearest_source)[v] = source;
+    (*m_error)[v] = error;
     if(!m_popped[v]) m_queue.push(std::make_pair(d, v));
     else if(m_mesh.is_pseudo_source[v] || m_emits[v]) m_emissions.push_back(v);
   }
@@ -295,7 +303,7 @@ private:
   {
     result.exact_bound = (std::min)(result.exact_bound, bound);
     for(std::size_t v = 0; v < result.distance.size(); ++v)
-      if(result.distance[v] > bound) { result.distance[v] = infinity(); result.nearest_source[v] = null_index; }
+      if(result.distance[v] > bound) { result.distance[v] = infinity(); result.nearest_source[v] = null_index; result.error_bound[v] = FT(0); }
     finish();
   }
 
@@ -362,6 +370,7 @@ private:
   {
     const FT sigma = (*m_distance)[v];
     const Index source = (*m_nearest_source)[v];
+    const FT error = (*m_error)[v];
     // Again only if its distance improved by more than rounding: the windows
     // of a sub-rounding improvement would tie with those already sent (and
     // be kept beside them: pruning needs a strict win).
@@ -374,8 +383,8 @@ private:
       const Index h = next_halfedge(hv);        // a -> b, opposite to v
       const Index hb = next_halfedge(h);        // b -> v
       const Index a = m_mesh.origin[h], b = m_mesh.origin[hb];
-      update_distance(a, sigma + m_mesh.length[hv], source);
-      update_distance(b, sigma + m_mesh.length[hb], source);
+      update_distance(a, sigma + m_mesh.length[hv], source, error);
+      update_distance(b, sigma + m_mesh.length[hb], source, error);
       const Index target = m_mesh.opposite_halfedge[h];
       const FT L = m_mesh.length[h], ay = m_mesh.apex_y[h];
       if(target == null_index || !(L > FT(0))) continue;
@@ -386,6 +395,7 @@ private:
       w.d0 = m_mesh.length[hb]; w.d1 = m_mesh.length[hv];
       w.sigma = sigma;
       w.source = source;
+      w.error = error;
       w.k0 = w.k1 = m_mesh.length[hb];          // v on the path b -> v -> a
       w.exact0 = w.exact1 = true;
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
@@ -402,7 +412,7 @@ private:
       deliver(target, Side::left);
     }
     m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) {
-      emit_point_source_windows(e.face, e.barycentric, sigma, source);
+      emit_point_source_windows(e.face, e.barycentric, sigma, source, error);
     });
   }
 
@@ -411,7 +421,7 @@ private:
   // edge that does not contain it.  The point is inside the face last
   // crossed, not on its boundary path, so the windows' keys are unknown:
   // the full range, which only the pointwise tests use.
-  void emit_point_source_windows(Index f, const std::array<FT, 3>& b, const FT& sigma, Index source)
+  void emit_point_source_windows(Index f, const std::array<FT, 3>& b, const FT& sigma, Index source, const FT& error)
   {
     m_secondary = false;
     const FT longest = (std::max)((std::max)(m_mesh.length[3 * f], m_mesh.length[3 * f + 1]), m_mesh.length[3 * f + 2]);
@@ -422,7 +432,7 @@ private:
       const FT to_origin = CGAL::sqrt(x * x + y * y), to_end = CGAL::sqrt((L - x) * (L - x) + y * y);
       const Index corner = m_mesh.origin[h];
       if(to_origin < m_relative_proximity_tolerance * longest) emit_also_from(corner);
-      update_distance(corner, sigma + to_origin, source);
+      update_distance(corner, sigma + to_origin, source, error);
       const Index target = m_mesh.opposite_halfedge[h];
       if(b[(h + 2) % 3] == FT(0) || target == null_index || !(L > FT(0))) continue;   // on this edge, or no face beyond
 
@@ -432,6 +442,7 @@ private:
       w.d0 = to_end; w.d1 = to_origin;
       w.sigma = sigma;
       w.source = source;
+      w.error = error;
       w.k0 = -infinity(); w.k1 = infinity();
       w.exact0 = w.exact1 = false;
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
@@ -454,10 +465,13 @@ private:
     m_secondary = m_visit_epoch[face_of(h)] != m_epoch;
     if(m_record)
       for(Index i = list.head; i != null_index; i = m_arena[i].next) m_record->add(h, m_arena[i]);
+    // Merged after recording: paths are traced through the windows as they
+    // were before the merge (Surazhsky et al. 2005, Section 4.3).
+    if(m_approximation.active()) merge_adjacent_windows(list);
 
     // Rule 1: the list's distance to C and its separating point.
     m_visibility.clear();
-    FT best = infinity(), separating_point = FT(0);
+    FT best = infinity(), separating_point = FT(0), best_error = FT(0);
     Index best_source = null_index;
     for(Index i = list.head; i != null_index; i = m_arena[i].next) {
       const Window& w = m_arena[i];
@@ -475,7 +489,7 @@ private:
           for(const FT& x : candidates) {
             const FT dx = cx - x;
             const FT d = distance_at(w, x) + CGAL::sqrt(dx * dx + cy * cy);
-            if(d < best) { best = d; separating_point = x; best_source = w.source; }
+            if(d < best) { best = d; separating_point = x; best_source = w.source; best_error = w.error; }
           }
         }
         continue;
@@ -483,10 +497,10 @@ private:
       const Apex_visibility<FT> a = apex_visibility(w, cx, cy);
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
-      if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; }
+      if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; best_error = w.error; }
       if(Rules::one_angle_one_split) m_barrier.push_back(m_occupants[h].admit(a, m_margin));
     }
-    update_distance(vc, best, best_source);
+    update_distance(vc, best, best_source, best_error);
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
@@ -533,6 +547,24 @@ private:
     m_apex.clear();
     m_barrier.clear();
     m_arena.release_list(list);
+  }
+
+  // The approximation: each window of the list absorbs its right
+  // neighbours as long as the merging constraints hold.
+  void merge_adjacent_windows(Window_list& list)
+  {
+    const Window_merging<FT> merging(m_approximation);
+    for(Index i = list.head; i != null_index;) {
+      const Index j = m_arena[i].next;
+      if(j == null_index) break;
+      if(merging.merge(m_arena[i], m_arena[j])) {
+        m_arena.unlink(list, j);
+        m_arena.release(j);
+        ++m_stats->merged_windows;
+      } else {
+        i = j;
+      }
+    }
   }
 
   // The output frame of the left (AC, origin A) or right (CB, origin C) edge
@@ -600,6 +632,7 @@ private:
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
     n.source = w.source;
+    n.error = w.error;
     const FT apex_param = o.left ? o.length : FT(0);
     FT s0, s1;
     if(along_line) {
@@ -855,6 +888,8 @@ private:
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
   std::vector<FT>* m_distance = nullptr;
   std::vector<Index>* m_nearest_source = nullptr;
+  std::vector<FT>* m_error = nullptr;
+  Merging_tolerance<FT> m_approximation;
   FT m_maximum_distance = infinity();
   Statistics* m_stats = nullptr;
   Recorded_windows<FT>* m_record = nullptr;

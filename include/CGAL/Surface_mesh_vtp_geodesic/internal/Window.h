@@ -35,6 +35,9 @@ const Index null_index = -1;
   boundary of the face last crossed (see Rule_pairwise_window_check.h); the
   key of the ray ending at b0 (resp. b1) is exactly k0 (resp. k1) while
   exact0 (resp. exact1) holds.
+
+  `error` bounds how far the distances of the window may be below the true
+  ones (the approximation's xi, Window_merging.h); 0 for exact windows.
 */
 template <class FT>
 struct Window
@@ -44,6 +47,7 @@ struct Window
   FT px, py;
   FT sigma;
   FT k0, k1;
+  FT error;
   bool exact0, exact1;
   Index source;       // which source the paths of the window come from
   Index prev, next;   // intrusive doubly linked window list
