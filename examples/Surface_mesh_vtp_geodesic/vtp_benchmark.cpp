@@ -3,7 +3,7 @@
 // one process, one thread.  Each time includes the method's own
 // preprocessing; the best of --repeat runs is reported.
 //
-//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--variants]
+//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--variants] [--approximation]
 //
 // Besides the default propagation (which keeps the windows for surface
 // queries) it times one that keeps only vertex distances, and one stopped
@@ -12,6 +12,9 @@
 // over the index range; 0 or 1 skips it) with Surface_mesh_shortest_path.
 // --variants prints instead one row per rule set (pruning_rules.h), vertex
 // distances only, in the layout of Tables 1 and 3 of Qin et al. 2016.
+// --approximation prints instead the approximation algorithm at epsilon_rel
+// 1e-2, 1e-3 and 1e-4 against the exact mode and Heat_method_3: windows
+// propagated, time and memory, and the errors relative to the exact distances.
 
 #include "read_triangle_mesh.h"
 
@@ -53,7 +56,7 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 enum class Vtp_mode { full, vertex_distances_only, stop_at_target };
 
 Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int repeat,
-            Vtp_mode mode = Vtp_mode::full, vertex_descriptor target = vertex_descriptor())
+            Vtp_mode mode = Vtp_mode::full, vertex_descriptor target = vertex_descriptor(), double epsilon = 0)
 {
   namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
   Run r;
@@ -62,8 +65,8 @@ Run run_vtp(const Mesh& mesh, const std::vector<vertex_descriptor>& sources, int
     CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(mesh);
     geodesic.add_sources(sources);
     const vertex_descriptor targets[] = { target };
-    if(mode == Vtp_mode::full) geodesic.propagate();
-    else if(mode == Vtp_mode::vertex_distances_only) geodesic.propagate(vtp::record_windows(false));
+    if(mode == Vtp_mode::full) geodesic.propagate(vtp::approximation(epsilon));
+    else if(mode == Vtp_mode::vertex_distances_only) geodesic.propagate(vtp::record_windows(false).approximation(epsilon));
     else geodesic.propagate(vtp::stop_vertices(targets).record_windows(false));
     r.time_s = (std::min)(r.time_s, seconds(start));
     r.stats = geodesic.statistics();
@@ -182,6 +185,33 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
   return m;
 }
 
+// One row of the approximation table: against the exact run, the windows
+// propagated and the time, and the errors relative to the exact distances.
+void print_approximation_row(const char* name, const Run& r, const Run& exact, double diagonal, bool windows)
+{
+  double max_relative = 0, sum_relative = 0, max_absolute = 0;
+  std::size_t counted = 0, above = 0;
+  for(std::size_t i = 0; i < r.distance.size(); ++i) {
+    const double D = exact.distance[i], d = r.distance[i];
+    if(!std::isfinite(D) || !std::isfinite(d) || D == 0) continue;
+    const double e = std::abs(D - d);
+    max_relative = (std::max)(max_relative, e / D);
+    sum_relative += e / D;
+    max_absolute = (std::max)(max_absolute, e);
+    if(d > D * (1 + 1e-12)) ++above;
+    ++counted;
+  }
+  if(windows)
+    std::printf("%-24s %10.4f %10.2f %14zu %10.2f %12zu %10.1f %12.3g %12.3g %12.3g %8zu\n", name, r.time_s,
+                exact.time_s / r.time_s, r.stats.windows_propagated,
+                double(exact.stats.windows_propagated) / double(r.stats.windows_propagated), r.stats.peak_live_windows,
+                r.memory_bytes / 1048576.0, max_relative, counted ? sum_relative / counted : 0., max_absolute / diagonal, above);
+  else
+    std::printf("%-24s %10.4f %10.2f %14s %10s %12s %10s %12.3g %12.3g %12.3g %8zu\n", name, r.time_s,
+                exact.time_s / r.time_s, "-", "-", "-", "-", max_relative, counted ? sum_relative / counted : 0.,
+                max_absolute / diagonal, above);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -192,12 +222,14 @@ int main(int argc, char** argv)
   bool smsp = true;
   int source_count = 10;
   bool variants = false;
+  bool approximation = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--source" && i + 1 < argc) source = std::atoll(argv[++i]);
     else if(a == "--repeat" && i + 1 < argc) repeat = (std::max)(1, std::atoi(argv[++i]));
     else if(a == "--no-smsp") smsp = false;
     else if(a == "--variants") variants = true;
+    else if(a == "--approximation") approximation = true;
     else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(0, std::atoi(argv[++i]));
     else if(!a.empty() && a[0] != '-' && path.empty()) path = a;
     else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--variants]\n"; return 1; }
@@ -214,6 +246,23 @@ int main(int argc, char** argv)
                                     CGAL::square(bb.zmax() - bb.zmin()));
 
   const std::vector<vertex_descriptor> single(1, s);
+  if(approximation) {
+    const Run exact = run_vtp(mesh, single, repeat);
+    std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d, windows recorded (the default)\n", path.c_str(),
+                static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)), source, repeat);
+    std::printf("%-24s %10s %10s %14s %10s %12s %10s %12s %12s %12s %8s\n", "method", "time_s", "exact/time",
+                "propagations", "exact/prop", "peak_windows", "memory_MB", "max_rel_err", "mean_rel_err",
+                "max_err/diag", "above");
+    print_approximation_row("exact", exact, exact, diagonal, true);
+    for(double epsilon : { 1e-2, 1e-3, 1e-4 }) {
+      char name[64];
+      std::snprintf(name, sizeof name, "approximation(%g)", epsilon);
+      print_approximation_row(name, run_vtp(mesh, single, repeat, Vtp_mode::full, vertex_descriptor(), epsilon), exact,
+                              diagonal, true);
+    }
+    print_approximation_row("Heat_method_3 (direct)", run_heat(mesh, s, repeat), exact, diagonal, false);
+    return 0;
+  }
   if(variants) {
     Run reference;
     if(smsp) reference = run_smsp(mesh, single, repeat);
