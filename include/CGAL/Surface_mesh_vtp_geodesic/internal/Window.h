@@ -35,6 +35,9 @@ const Index null_index = -1;
   boundary of the face last crossed (see Rule_pairwise_window_check.h); the
   key of the ray ending at b0 (resp. b1) is exactly k0 (resp. k1) while
   exact0 (resp. exact1) holds.
+
+  `error` bounds how far the distances of the window may be below the true
+  ones (the approximation's xi, Window_merging.h); 0 for exact windows.
 */
 template <class FT>
 struct Window
@@ -44,6 +47,7 @@ struct Window
   FT px, py;
   FT sigma;
   FT k0, k1;
+  FT error;
   // exact0 and exact1, then what the rays crossed (a shortest path crosses
   // an edge at most once, see Vertex_sorted_propagation::emit_part): one word.
   std::uint32_t exact0 : 1, exact1 : 1;
@@ -53,7 +57,7 @@ struct Window
   Index source;       // which source the paths of the window come from
   Index prev, next;   // intrusive doubly linked window list
 
-  Window() : exact0(0), exact1(0), pivot_at_origin(0), turns(0), hops(0) {}
+  Window() : error(0), exact0(0), exact1(0), pivot_at_origin(0), turns(0), hops(0) {}
 
   static const std::uint32_t max_turns = 255, max_hops = (1u << 21) - 1;
 
