@@ -32,6 +32,26 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(CGAL REQUIRED)
 
+# TBB runs Surface_mesh_vtp_geodesic::distance_matrix() on every core: CGAL's
+# CGAL::TBB_support defines CGAL_LINKED_WITH_TBB.  Without it the fields of a
+# batch run one after the other.  The package itself does not require it: a
+# consumer links CGAL::TBB_support to get the parallel batch.
+option(SMVG_WITH_TBB "Link the tool, tests, benchmark and Python module with TBB if it is found" ON)
+if(SMVG_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+endif()
+if(TARGET CGAL::TBB_support)
+  message(STATUS "TBB found: the batches run on every core")
+else()
+  message(STATUS "TBB not used: the batches run on one thread")
+endif()
+function(smvg_use_tbb target)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(${target} PRIVATE CGAL::TBB_support)
+  endif()
+endfunction()
+
 # The package: header-only.  CGAL::CGAL brings Boost and, where CGAL uses
 # them, GMP and MPFR.
 include(GNUInstallDirs)

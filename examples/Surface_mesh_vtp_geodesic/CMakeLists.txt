@@ -4,6 +4,7 @@ if(SMVG_BUILD_EXAMPLES)
   # The tool's default mesh: CGAL's elephant, shipped in data/.
   add_executable(vtp_geodesic_distances vtp_geodesic_distances.cpp)
   target_link_libraries(vtp_geodesic_distances PRIVATE CGAL::Surface_mesh_vtp_geodesic)
+  smvg_use_tbb(vtp_geodesic_distances)   # --batch-sources on every core
   target_compile_definitions(vtp_geodesic_distances PRIVATE
     SMVG_DEFAULT_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/elephant.off")
 
@@ -26,4 +27,5 @@ endif()
 if(SMVG_BUILD_BENCHMARK)
   add_executable(vtp_benchmark vtp_benchmark.cpp)
   target_link_libraries(vtp_benchmark PRIVATE CGAL::Surface_mesh_vtp_geodesic CGAL::Eigen3_support)
+  smvg_use_tbb(vtp_benchmark)
 endif()

@@ -31,6 +31,7 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -135,12 +136,12 @@ int main(int argc, char** argv)
   std::printf("%-36s %10s %12s %14s %14s\n", "number type / traits", "time_s", "windows", "max_diff", "mean_diff");
   print("Simple_cartesian<double>", run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<double> > >(mesh, s), reference);
   print("Epick", run<CGAL::Surface_mesh_vtp_geodesic_traits<Kernel> >(mesh, s), reference);
-  std::size_t uncertain = 0;
+  std::atomic<std::size_t> uncertain{0};
   typedef CGAL::Surface_mesh_vtp_geodesic_filtered_traits<Kernel> Filtered;
   print("Epick, filtered comparisons", run<Filtered>(mesh, s, Filtered(&uncertain)), reference);
   print("Simple_cartesian<long double>", run<CGAL::Surface_mesh_vtp_geodesic_traits<CGAL::Simple_cartesian<long double> > >(mesh, s), reference);
   print((std::string("Simple_cartesian<Gmpfr> ") + std::to_string(bits) + " bits").c_str(), reference, reference);
   print((std::string("Simple_cartesian<Gmpfr> ") + std::to_string(2 * bits) + " bits").c_str(), converged, reference);
-  std::printf("(the filtered comparisons were uncertain %zu times and kept both windows there)\n", uncertain);
+  std::printf("(the filtered comparisons were uncertain %zu times and kept both windows there)\n", uncertain.load());
   return 0;
 }

@@ -31,6 +31,8 @@ smvg_add_gtest(test_pruning_cases unit)
 smvg_add_gtest(test_kernels unit)
 smvg_add_gtest(test_degenerate_input unit)
 smvg_add_gtest(test_input_handling unit)
+smvg_add_gtest(test_batch unit)
+smvg_use_tbb(test_batch)
 if(TARGET vtp_geodesic_distances)
   # Its PLY, path and isoline files are read back with CGAL's readers.
   target_compile_definitions(test_surface_queries PRIVATE SMVG_CLI_TOOL="$<TARGET_FILE:vtp_geodesic_distances>")

@@ -11,6 +11,7 @@
 
 #include <boost/property_map/function_property_map.hpp>
 
+#include <atomic>
 #include <random>
 
 namespace {
@@ -60,7 +61,7 @@ TEST(Filtered_traits, distances_are_exact_and_uncertain_decisions_prune_nothing)
     std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
     ASSERT_TRUE(m) << name;
     const vertex_descriptor s = first_non_isolated_vertex(*m);
-    std::size_t uncertain = 0, forced = 0;
+    std::atomic<std::size_t> uncertain{0}, forced{0};
     CGAL::Surface_mesh_vtp_geodesic<Mesh, Filtered> filtered(*m, Filtered(&uncertain));
     CGAL::Surface_mesh_vtp_geodesic<Mesh, Filtered> safe(*m, Filtered(&forced, 1e-5));
     CGAL::Surface_mesh_vtp_geodesic<Mesh> reference(*m);
@@ -73,7 +74,7 @@ TEST(Filtered_traits, distances_are_exact_and_uncertain_decisions_prune_nothing)
     const double tolerance = 1e-12 * bbox_diagonal(*m);
     EXPECT_TRUE(distances_match(d, exact, tolerance)) << name;
     EXPECT_TRUE(distances_match(e, exact, tolerance)) << name;
-    EXPECT_GE(forced, uncertain) << name;   // the tiny degtri_sliding has exact ties only
+    EXPECT_GE(forced.load(), uncertain.load()) << name;   // the tiny degtri_sliding has exact ties only
     all_uncertain += uncertain;
     all_forced += forced;
     filtered_windows += filtered.statistics().windows_propagated;

@@ -27,6 +27,7 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Uncertain.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 
@@ -44,7 +45,9 @@ namespace Surface_mesh_vtp_geodesics_3 {
   value of the second.  The propagation prunes only where it holds, so a wider
   `construction_error` prunes less and costs time, never correctness (the test
   switch of the filtered model: a very wide one forces the safe branch on
-  almost every near-tie).  It counts the uncertain decisions if given a counter.
+  almost every near-tie).  It counts the uncertain decisions if given a counter;
+  the counter is atomic, so that propagations running at once on several threads
+  (`Surface_mesh_vtp_geodesic::distance_matrix()`) may share it.
 
   \tparam FT `double`
 */
@@ -56,7 +59,7 @@ class Interval_path_length_comparison
 public:
   /// \param construction_error relative bound on the error of a computed length
   /// \param uncertain if not null, incremented at every uncertain decision
-  explicit Interval_path_length_comparison(double construction_error, std::size_t* uncertain = nullptr)
+  explicit Interval_path_length_comparison(double construction_error, std::atomic<std::size_t>* uncertain = nullptr)
     : m_widening(1 - construction_error, 1 + construction_error),
       m_static_low((1 - construction_error) * (1 - static_filter_error)),
       m_static_high((1 + construction_error) * (1 + static_filter_error)),
@@ -92,7 +95,7 @@ private:
   {
     const Uncertain<bool> less = x < y;
     if(is_certain(less)) return get_certain(less);
-    if(m_uncertain) ++*m_uncertain;
+    if(m_uncertain) m_uncertain->fetch_add(1, std::memory_order_relaxed);
     return false;   // the safe branch: do not prune
   }
 
@@ -102,7 +105,7 @@ private:
 
   Interval m_widening;   // [1 - construction_error, 1 + construction_error]
   double m_static_low, m_static_high;
-  std::size_t* m_uncertain;
+  std::atomic<std::size_t>* m_uncertain;   // shared by the threads of a batch
 };
 
 } // namespace Surface_mesh_vtp_geodesics_3

@@ -7,6 +7,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/Distance_matrix.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic_traits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/parameters.h>
@@ -15,6 +16,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Descriptor_indices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Isoline_extraction.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Parallel_fields.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Shortest_path_backtracing.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
@@ -119,6 +121,8 @@ public:
   typedef Polygon_mesh_processing::Barycentric_coordinates<FT> Barycentric_coordinates;
   typedef Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location;
   typedef Surface_mesh_vtp_geodesics_3::Statistics Statistics;
+  /// What `distance_matrix()` returns.
+  typedef Surface_mesh_vtp_geodesics_3::Distance_matrix<FT> Distance_matrix;
 
   /// A source as it is used: a location given on a vertex or an edge up to
   /// rounding is that vertex or a point of that edge.
@@ -339,6 +343,126 @@ public:
 
   /// `true` if `propagate()` ran since the sources last changed.
   bool is_up_to_date() const { return m_up_to_date; }
+  /// @}
+
+  /// \name Many Fields at Once
+  /// @{
+
+  /// Computes one independent distance field per element of `fields`, on every core,
+  /// over the mesh prepared once by the constructor and shared read-only: each thread
+  /// runs its own propagation with its own buffers, reused from field to field, so the
+  /// memory grows with the threads, not with the fields.  Row `k` of the result is the
+  /// field of `fields[k]`, equal bit for bit to the vertex distances `propagate()` gives
+  /// with those sources and the same `maximum_distance` and `stop_vertices`.
+  ///
+  /// The object's own sources and distances are neither used nor changed: the call is
+  /// `const`, and may run while other threads query the object.
+  ///
+  /// \tparam FieldRange a range whose elements are each one field's sources: a
+  ///         `vertex_descriptor`, a `Face_location` or a `Source_point` (a field of one
+  ///         source), or a range of them (a field of several sources; a source given
+  ///         twice counts once, labelled by its first position)
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{maximum_distance}
+  ///     \cgalParamDescription{as for `propagate()`, for every field}
+  ///     \cgalParamType{`FT`}
+  ///     \cgalParamDefault{`+infinity`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{stop_vertices}
+  ///     \cgalParamDescription{the columns: the distances of these vertices only, in this order
+  ///                           (a `K x T` matrix), each field stopping as soon as they are final}
+  ///     \cgalParamType{a range of `vertex_descriptor` (an array is held by reference)}
+  ///     \cgalParamDefault{empty: every vertex, in the order of `vertices(tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_threads}
+  ///     \cgalParamDescription{the threads that run fields; 0 is every core.  Without TBB
+  ///                           (`CGAL_LINKED_WITH_TBB` undefined: link `CGAL::TBB_support`) the
+  ///                           fields run one after the other on the calling thread.}
+  ///     \cgalParamType{`std::size_t`}
+  ///     \cgalParamDefault{0}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{nearest_sources}
+  ///     \cgalParamDescription{whether to give the nearest-source labels too (`Distance_matrix::nearest_sources`)}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`false`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{progress}
+  ///     \cgalParamDescription{called as `f(done, total)` after each field, one call at a time}
+  ///     \cgalParamType{a callable taking two `std::size_t`}
+  ///     \cgalParamDefault{none}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws std::invalid_argument for a source or vertex `add_source()` or `propagate()`
+  ///         would refuse, before any field runs
+  template <class FieldRange, class CGAL_NP_TEMPLATE_PARAMETERS>
+  Distance_matrix distance_matrix(const FieldRange& fields, const CGAL_NP_CLASS& np = parameters::default_values()) const
+  {
+    namespace vtp_np = Surface_mesh_vtp_geodesics_3::internal_np;
+    typedef Surface_mesh_vtp_geodesics_3::internal::Propagation_result<FT> Result;
+
+    // Everything is checked before any field runs.
+    std::vector<Field_sources> field_sources;
+    for(const auto& f : fields) {
+      field_sources.emplace_back();
+      collect_sources(f, field_sources.back());
+    }
+    Propagation_request request;
+    request.record_windows = false;
+    request.maximum_distance = internal_length(parameters::choose_parameter(
+      parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()));
+    std::vector<internal_index> columns;
+    collect_vertices(parameters::get_parameter(np, vtp_np::stop_vertices), columns);
+    if(columns.empty() && !has_parameter(parameters::get_parameter(np, vtp_np::stop_vertices)))
+      for(vertex_descriptor v : vertices(m_tm)) columns.push_back(index(v));
+    else
+      request.stop_vertices = columns;
+    const std::size_t threads = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::number_of_threads), std::size_t(0));
+    const bool labels = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::nearest_sources), false);
+    const auto progress = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::progress),
+                                                       [](std::size_t, std::size_t) {});
+
+    const auto start = std::chrono::steady_clock::now();
+    Distance_matrix m;
+    m.rows = field_sources.size();
+    m.columns = columns.size();
+    m.distances.resize(m.rows * m.columns);
+    if(labels) m.nearest_sources.resize(m.rows * m.columns);
+    struct Worker
+    {
+      Propagation propagation;
+      Propagation_request request;
+      Result result;
+      Statistics statistics;   // summed over the worker's fields
+      Worker(const Mesh& mesh, const Geom_traits& traits, const Propagation_request& r)
+        : propagation(mesh, traits), request(r) {}
+    };
+    m.threads = Surface_mesh_vtp_geodesics_3::internal::run_fields(
+      m.rows, threads,
+      [&]() { return std::unique_ptr<Worker>(new Worker(m_mesh, m_traits, request)); },
+      [&](Worker& w, std::size_t k) {
+        const Field_sources& field = field_sources[k];
+        w.request.sources = field.sources;
+        Statistics s;
+        w.propagation.run(w.request, w.result, s);
+        s.unreachable_vertices = unreachable_vertices(w.result);
+        add_statistics(w.statistics, s);
+        FT* row = m.distances.data() + k * m.columns;
+        for(std::size_t j = 0; j < m.columns; ++j) row[j] = user_length(w.result.distance[columns[j]]);
+        if(!labels) return;
+        std::size_t* label_row = m.nearest_sources.data() + k * m.columns;
+        for(std::size_t j = 0; j < m.columns; ++j) {
+          const internal_index s = w.result.nearest_source[columns[j]];
+          label_row[j] = s == Surface_mesh_vtp_geodesics_3::internal::null_index ? std::size_t(-1) : field.positions[s];
+        }
+      },
+      progress,
+      [&](const Worker& w) { add_statistics(m.statistics, w.statistics); });
+    m.statistics.preprocessing_time_s = m_preprocessing_time_s;
+    m.statistics.propagation_time_s = seconds_since(start);
+    return m;
+  }
   /// @}
 
   /// \name Queries
@@ -745,6 +869,9 @@ private:
   typedef typename Kernel_traits<Traits_point_3>::Kernel Traits_kernel;
   typedef Surface_mesh_vtp_geodesics_3::internal::Index internal_index;
   typedef Surface_mesh_vtp_geodesics_3::internal::Point_source<FT> Point_source;
+  typedef Surface_mesh_vtp_geodesics_3::internal::Compact_triangle_mesh<FT> Mesh;
+  typedef Surface_mesh_vtp_geodesics_3::internal::Vertex_sorted_propagation<FT, Geom_traits> Propagation;
+  typedef Surface_mesh_vtp_geodesics_3::internal::Propagation_request<FT> Propagation_request;
   typedef Surface_mesh_vtp_geodesics_3::internal::Surface_distance_field<FT> Field;
   typedef Surface_mesh_vtp_geodesics_3::internal::Path_event<FT> Path_event;
   typedef Surface_mesh_vtp_geodesics_3::internal::Descriptor_indices<TriangleMesh, vertex_descriptor> Vertex_indices;
@@ -880,6 +1007,88 @@ private:
     return Face_location(m_faces[h / 3], Surface_mesh_vtp_geodesics_3::internal::corner_barycentric<FT>(h));
   }
 
+  // The sources of one field of distance_matrix(), each once, with its first position as given.
+  struct Field_sources
+  {
+    std::vector<Point_source> sources;
+    std::vector<std::size_t> positions;   // in the field as given, per source
+    std::size_t given = 0;
+  };
+
+  void collect_source(const Point_source& s, Field_sources& field) const
+  {
+    if(std::find(field.sources.begin(), field.sources.end(), s) == field.sources.end()) {
+      field.sources.push_back(s);
+      field.positions.push_back(field.given);
+    }
+    ++field.given;
+  }
+  void collect_sources(vertex_descriptor v, Field_sources& field) const
+  {
+    Point_source s;
+    s.vertex = index(v);
+    collect_source(s, field);
+  }
+  void collect_sources(const Face_location& location, Field_sources& field) const
+  {
+    collect_source(point_source(location), field);
+  }
+  void collect_sources(const Source_point& p, Field_sources& field) const
+  {
+    if(p.is_vertex()) collect_sources(p.vertex, field);
+    else collect_sources(p.location, field);
+  }
+  template <class SourceRange>
+  void collect_sources(const SourceRange& range, Field_sources& field,
+                       typename std::enable_if<boost::has_range_const_iterator<SourceRange>::value>::type* = nullptr) const
+  {
+    for(const auto& s : range) collect_sources(s, field);
+  }
+
+  static bool has_parameter(CGAL::internal_np::Param_not_found) { return false; }
+  template <class T>
+  static bool has_parameter(const T&) { return true; }
+
+  void collect_vertices(CGAL::internal_np::Param_not_found, std::vector<internal_index>&) const {}
+  template <class VertexRange>
+  void collect_vertices(const std::reference_wrapper<VertexRange>& range, std::vector<internal_index>& out) const
+  { collect_vertices(range.get(), out); }
+  template <class VertexRange>
+  void collect_vertices(const VertexRange& range, std::vector<internal_index>& out) const
+  {
+    for(vertex_descriptor v : range) out.push_back(index(v));
+  }
+
+  std::size_t unreachable_vertices(const Surface_mesh_vtp_geodesics_3::internal::Propagation_result<FT>& result) const
+  {
+    std::size_t n = 0;
+    for(std::size_t i = 0; i < m_vertices.size(); ++i)
+      if(m_vertices[i] != Graph_traits::null_vertex() &&
+         !(result.distance[i] < Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()))
+        ++n;
+    return n;
+  }
+
+  static void add_statistics(Statistics& total, const Statistics& s)
+  {
+    total.windows_propagated += s.windows_propagated;
+    total.secondary_propagations += s.secondary_propagations;
+    total.windows_from_pseudo_sources += s.windows_from_pseudo_sources;
+    total.pruned_rule_1 += s.pruned_rule_1;
+    total.pruned_rule_2 += s.pruned_rule_2;
+    total.pruned_rule_3 += s.pruned_rule_3;
+    total.pruned_one_angle_one_split += s.pruned_one_angle_one_split;
+    total.pruned_edge_trimming += s.pruned_edge_trimming;
+    total.pruned_vertex_check += s.pruned_vertex_check;
+    total.pruned_beyond_maximum_distance += s.pruned_beyond_maximum_distance;
+    total.dropped_degenerate += s.dropped_degenerate;
+    total.recorded_windows += s.recorded_windows;
+    total.peak_live_windows = (std::max)(total.peak_live_windows, s.peak_live_windows);
+    total.vertices_popped += s.vertices_popped;
+    total.pseudo_source_emissions += s.pseudo_source_emissions;
+    total.unreachable_vertices += s.unreachable_vertices;
+  }
+
   void add_stop_vertices(CGAL::internal_np::Param_not_found) {}
   template <class VertexRange>   // arrays are held by reference
   void add_stop_vertices(const std::reference_wrapper<VertexRange>& range) { add_stop_vertices(range.get()); }
@@ -1013,9 +1222,9 @@ private:
   std::vector<vertex_descriptor> m_vertices;       // by internal index
   std::vector<face_descriptor> m_faces;            // by internal index
   std::vector<halfedge_descriptor> m_halfedges;    // internal halfedge 3f + k
-  Surface_mesh_vtp_geodesics_3::internal::Compact_triangle_mesh<FT> m_mesh;
-  Surface_mesh_vtp_geodesics_3::internal::Vertex_sorted_propagation<FT, Geom_traits> m_propagation{m_mesh, m_traits};
-  Surface_mesh_vtp_geodesics_3::internal::Propagation_request<FT> m_request;
+  Mesh m_mesh;                     // read-only once built: distance_matrix() shares it between threads
+  Propagation m_propagation{m_mesh, m_traits};
+  Propagation_request m_request;
   Surface_mesh_vtp_geodesics_3::internal::Propagation_result<FT> m_result;
   std::unique_ptr<Field> m_field;
   std::vector<Source_point> m_source_points;

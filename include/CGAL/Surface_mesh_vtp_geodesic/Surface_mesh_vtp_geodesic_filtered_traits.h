@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/Interval_path_length_comparison.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic_traits.h>
 
+#include <atomic>
 #include <cstddef>
 
 namespace CGAL {
@@ -37,11 +38,12 @@ public:
   typedef typename Base::FT FT;
   typedef Surface_mesh_vtp_geodesics_3::Interval_path_length_comparison<FT> Path_length_comparison;
 
-  /// \param uncertain if not null, counts the uncertain decisions of every propagation
+  /// \param uncertain if not null, counts the uncertain decisions of every propagation (atomic:
+  ///        the propagations of `Surface_mesh_vtp_geodesic::distance_matrix()` run on several threads)
   /// \param construction_error the relative error bound of a computed path length (see
   ///        `Surface_mesh_vtp_geodesics_3::Interval_path_length_comparison`); a wider one prunes
   ///        less, never wrongly
-  explicit Surface_mesh_vtp_geodesic_filtered_traits(std::size_t* uncertain = nullptr,
+  explicit Surface_mesh_vtp_geodesic_filtered_traits(std::atomic<std::size_t>* uncertain = nullptr,
                                                      double construction_error = relative_construction_error())
     : m_uncertain(uncertain), m_construction_error(construction_error)
   {}
@@ -54,7 +56,7 @@ public:
   static double relative_construction_error() { return Base::relative_distance_tolerance() / 2; }
 
 private:
-  std::size_t* m_uncertain;
+  std::atomic<std::size_t>* m_uncertain;
   double m_construction_error;
 };
 

@@ -12,6 +12,8 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <cstddef>
+
 namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 
@@ -19,6 +21,9 @@ namespace internal_np {
 enum maximum_distance_t { maximum_distance };
 enum stop_vertices_t { stop_vertices };
 enum record_windows_t { record_windows };
+enum number_of_threads_t { number_of_threads };
+enum nearest_sources_t { nearest_sources };
+enum progress_t { progress };
 } // namespace internal_np
 
 // CGAL's parameter pack, plus member functions for the parameters above.
@@ -39,6 +44,16 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 
   Named_function_parameters<bool, internal_np::record_windows_t, self> record_windows(bool b) const
   { return Named_function_parameters<bool, internal_np::record_windows_t, self>(b, *this); }
+
+  Named_function_parameters<std::size_t, internal_np::number_of_threads_t, self> number_of_threads(std::size_t n) const
+  { return Named_function_parameters<std::size_t, internal_np::number_of_threads_t, self>(n, *this); }
+
+  Named_function_parameters<bool, internal_np::nearest_sources_t, self> nearest_sources(bool b) const
+  { return Named_function_parameters<bool, internal_np::nearest_sources_t, self>(b, *this); }
+
+  template <class Callback>
+  Named_function_parameters<Callback, internal_np::progress_t, self> progress(const Callback& f) const
+  { return Named_function_parameters<Callback, internal_np::progress_t, self>(f, *this); }
 };
 
 namespace parameters {
@@ -78,6 +93,43 @@ inline Named_function_parameters<bool, internal_np::record_windows_t>
 record_windows(bool b)
 {
   return Named_function_parameters<bool, internal_np::record_windows_t>(b);
+}
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  The number of threads `Surface_mesh_vtp_geodesic::distance_matrix()` runs
+  fields on; 0 (the default) is every core.  Without TBB (`CGAL_LINKED_WITH_TBB`
+  undefined) the fields run one after the other on the calling thread.
+*/
+inline Named_function_parameters<std::size_t, internal_np::number_of_threads_t>
+number_of_threads(std::size_t n)
+{
+  return Named_function_parameters<std::size_t, internal_np::number_of_threads_t>(n);
+}
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  `nearest_sources(true)`: `Surface_mesh_vtp_geodesic::distance_matrix()` also
+  gives, for each field and vertex, the position of the nearest source in the
+  field.  Default: `false`.
+*/
+inline Named_function_parameters<bool, internal_np::nearest_sources_t>
+nearest_sources(bool b)
+{
+  return Named_function_parameters<bool, internal_np::nearest_sources_t>(b);
+}
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicRef
+  `Surface_mesh_vtp_geodesic::distance_matrix()` calls `f(done, total)`
+  (two `std::size_t`) after each field: one call at a time, from whichever
+  thread finished it, with `done` increasing to `total`.
+*/
+template <class Callback>
+Named_function_parameters<Callback, internal_np::progress_t>
+progress(const Callback& f)
+{
+  return Named_function_parameters<Callback, internal_np::progress_t>(f);
 }
 
 } // namespace parameters
