@@ -29,6 +29,7 @@ set_target_properties(vtp_geodesic_python PROPERTIES
   OUTPUT_NAME vtp_geodesic
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(vtp_geodesic_python PRIVATE CGAL::Surface_mesh_vtp_geodesic)
+smvg_use_tbb(vtp_geodesic_python)   # Solver.distance_matrix() on every core
 
 # A site-packages directory under the prefix, as a virtual environment or
 # `pip install --prefix` lays it out: PYTHONPATH=<prefix>/lib/python3.X/site-packages.

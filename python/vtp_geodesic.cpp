@@ -306,6 +306,31 @@ public:
     return d;
   }
 
+  // One independent field per element of `fields`, on `threads` threads (0:
+  // every core): a fields x vertices matrix, by row of V.  The solver's own
+  // sources and distances are left alone.
+  std::vector<double> distance_matrix(const std::vector<std::vector<Point_argument> >& fields, double maximum_distance,
+                                      std::size_t threads)
+  {
+    std::vector<std::vector<Geodesic::Source_point> > sources(fields.size());   // checked before any work
+    for(std::size_t k = 0; k < fields.size(); ++k)
+      for(const Point_argument& s : fields[k]) {
+        Geodesic::Source_point p{Mesh::null_vertex(), Geodesic::Face_location()};
+        if(s.is_vertex) p.vertex = vertex(s, "source");
+        else p.location = location(s, "source");
+        sources[k].push_back(p);
+      }
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const Geodesic::Distance_matrix m =
+      m_geodesic->distance_matrix(sources, vtp::maximum_distance(maximum_distance).number_of_threads(threads));
+    std::vector<double> d;
+    d.reserve(fields.size() * m_soup->vertex_of_row.size());
+    for(std::size_t k = 0; k < m.rows; ++k)
+      for(vertex_descriptor w : m_soup->vertex_of_row) d.push_back(m.distance(k, std::size_t(w)));
+    return d;
+  }
+
   double distance_at(const Point_argument& p)
   {
     const Geodesic::Face_location l = location(p, "distance_at");
@@ -490,6 +515,27 @@ Calls from several threads are serialized; the propagation releases the GIL.)doc
 of them) and returns the distance of every vertex, a float64 array of length n.
 With max_distance, vertices farther than it get inf and the propagation stops
 there. Every later query refers to these sources.)doc")
+    .def("distance_matrix",
+         [](Solver& s, py::handle fields, py::object max_distance, py::handle threads) {
+           if(!is_sequence(fields) && !py::isinstance<py::array>(fields))
+             throw std::invalid_argument("distance_matrix: fields must be a list of sources, not " + text_of(fields));
+           std::vector<std::vector<Point_argument> > parsed;
+           for(py::handle f : py::reinterpret_borrow<py::iterable>(fields)) parsed.push_back(read_sources(f));
+           if(!is_integer(threads) || integer(threads) < 0 || integer(threads) > 1024)
+             throw std::invalid_argument("threads must be an integer from 0 (every core) to 1024, not " + text_of(threads));
+           const std::size_t n = s.number_of_vertices();
+           const std::vector<double> d =
+             s.distance_matrix(parsed, read_maximum_distance(max_distance), static_cast<std::size_t>(integer(threads)));
+           py::array_t<double> a({static_cast<py::ssize_t>(parsed.size()), static_cast<py::ssize_t>(n)});
+           std::copy(d.begin(), d.end(), a.mutable_data());
+           return a;
+         },
+         py::arg("fields"), py::kw_only(), py::arg("max_distance") = py::none(), py::arg("threads") = 0,
+         R"doc(Many independent distance fields at once, on `threads` threads (0, the default: every
+core): `fields` is a list whose element k gives the sources of field k (as for
+distances(): a vertex index, a (face, (b0, b1, b2)) tuple, or a list of them).
+Returns a float64 array of shape (len(fields), n): row k equals, bit for bit,
+distances(fields[k]). The solver's own sources and distances are left alone.)doc")
     .def("distance_at",
          [](Solver& s, py::handle face, py::handle barycentric) {
            const py::tuple point = py::make_tuple(face, barycentric);

@@ -57,6 +57,10 @@ public:
   {
     if(std::fputs(text, m_out) == EOF) throw Write_error(std::strerror(errno));
   }
+  void write(const void* data, std::size_t bytes)
+  {
+    if(std::fwrite(data, 1, bytes, m_out) != bytes) throw Write_error(std::strerror(errno));
+  }
 
 private:
   std::FILE* m_out;
@@ -98,11 +102,11 @@ class Output_files
 public:
   typedef std::function<void(Checked_writer&)> Writer;
 
-  // The identity of the input file, which no output may be.
-  void protect(const std::string& input)
+  // The identity of an input file, which no output may be; `role` names it in messages.
+  void protect(const std::string& input, const std::string& role = "the input mesh")
   {
     struct stat st;
-    if(::stat(input.c_str(), &st) == 0) m_protected.push_back(identity(input));
+    if(::stat(input.c_str(), &st) == 0) m_protected.push_back({identity(input), role});
   }
 
   // Checks the target `path` of `option` now, to fail before any work; its
@@ -125,8 +129,8 @@ public:
       t.final_path = path;
     }
     const File_identity id = identity(path);
-    for(const File_identity& p : m_protected)
-      if(p == id) throw std::invalid_argument(option + " " + path + " is the input mesh: it would be overwritten");
+    for(const Protected& p : m_protected)
+      if(p.id == id) throw std::invalid_argument(option + " " + path + " is " + p.role + ": it would be overwritten");
     for(std::size_t i = 0; i < m_targets.size(); ++i)
       if(m_ids[i] == id)
         throw std::invalid_argument(option + " " + path + " is the same file as " + m_targets[i].option + " " +
@@ -247,7 +251,12 @@ private:
       }
   }
 
-  std::vector<File_identity> m_protected;
+  struct Protected
+  {
+    File_identity id;
+    std::string role;
+  };
+  std::vector<Protected> m_protected;
   std::vector<Target> m_targets;
   std::vector<File_identity> m_ids;
   std::vector<Writer> m_standard_output;

@@ -3,13 +3,17 @@
 // one process, one thread.  Each time includes the method's own
 // preprocessing; the best of --repeat runs is reported.
 //
-//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--variants]
+//   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] [--variants]
 //
 // Besides the default propagation (which keeps the windows for surface
 // queries) it times one that keeps only vertex distances, and one stopped
 // at a single target vertex at the median distance (`stop_vertices`).
 // A second table compares K sources (default 10: V and K-1 vertices spread
 // over the index range; 0 or 1 skips it) with Surface_mesh_shortest_path.
+// A third table times distance_matrix() on K single-source fields (--batch,
+// default 16: V and K-1 vertices spread over the index range; 0 skips it) on
+// one thread and on every core, with the speed-up, and checks that every row
+// of both equals the single run of its source bit for bit.
 // --variants prints instead one row per rule set (pruning_rules.h), vertex
 // distances only, in the layout of Tables 1 and 3 of Qin et al. 2016.
 
@@ -25,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -171,6 +176,38 @@ Run run_heat(Mesh& mesh, vertex_descriptor source, int repeat)
 
 // Largest |a - b| over vertices where both are finite; also counts the
 // vertices where exactly one of them is infinite.
+// distance_matrix() on `threads` threads (0: every core), best of `repeat`.
+struct Batch_run
+{
+  double time_s = 1e300;
+  CGAL::Surface_mesh_vtp_geodesic<Mesh>::Distance_matrix matrix;
+};
+
+Batch_run run_batch(const CGAL::Surface_mesh_vtp_geodesic<Mesh>& geodesic, const std::vector<vertex_descriptor>& sources,
+                    std::size_t threads, int repeat)
+{
+  namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
+  Batch_run r;
+  for(int i = 0; i < repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    r.matrix = geodesic.distance_matrix(sources, vtp::number_of_threads(threads));
+    r.time_s = (std::min)(r.time_s, seconds(start));
+  }
+  return r;
+}
+
+// The rows of `m` that differ in a bit from the single run of their source.
+std::size_t rows_differing(const CGAL::Surface_mesh_vtp_geodesic<Mesh>::Distance_matrix& m, const Mesh& mesh,
+                           const std::vector<vertex_descriptor>& sources)
+{
+  std::size_t differing = 0;
+  for(std::size_t k = 0; k < sources.size(); ++k) {
+    const Run alone = run_vtp(mesh, std::vector<vertex_descriptor>(1, sources[k]), 1, Vtp_mode::vertex_distances_only);
+    if(std::memcmp(alone.distance.data(), m.distances.data() + k * m.columns, m.columns * sizeof(double)) != 0) ++differing;
+  }
+  return differing;
+}
+
 double max_difference(const std::vector<double>& a, const std::vector<double>& b, std::size_t& mismatched)
 {
   double m = 0;
@@ -192,6 +229,7 @@ int main(int argc, char** argv)
   bool smsp = true;
   int source_count = 10;
   bool variants = false;
+  int batch_count = 16;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--source" && i + 1 < argc) source = std::atoll(argv[++i]);
@@ -199,8 +237,9 @@ int main(int argc, char** argv)
     else if(a == "--no-smsp") smsp = false;
     else if(a == "--variants") variants = true;
     else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(0, std::atoi(argv[++i]));
+    else if(a == "--batch" && i + 1 < argc) batch_count = (std::max)(0, std::atoi(argv[++i]));
     else if(!a.empty() && a[0] != '-' && path.empty()) path = a;
-    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--variants]\n"; return 1; }
+    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] [--variants]\n"; return 1; }
   }
   if(path.empty()) { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp]\n"; return 1; }
 
@@ -291,6 +330,24 @@ int main(int argc, char** argv)
     std::printf("\n%d sources:\n", source_count);
     print_vtp_row("Surface_mesh_vtp_geodesic", vtp_multi, smsp_multi.time_s, &smsp_multi, diagonal);
     std::printf("%-34s %10.4f %12.2f %12s %14s %10s %10s %16s\n", "Surface_mesh_shortest_path", smsp_multi.time_s, 1.0, "-", "-", "-", "-", "0");
+  }
+
+  if(batch_count > 0) {
+    std::vector<vertex_descriptor> sources(1, s);
+    for(int k = 1; k < batch_count; ++k)
+      sources.push_back(vertex_descriptor(static_cast<Mesh::size_type>((std::size_t(s) + k * num_vertices(mesh) / batch_count) % num_vertices(mesh))));
+    const CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(mesh);
+    const Batch_run serial = run_batch(geodesic, sources, 1, repeat);
+    const Batch_run parallel = run_batch(geodesic, sources, 0, repeat);
+    std::printf("\ndistance_matrix(), %d single-source fields (vertex distances), %zu hardware threads:\n", batch_count,
+                CGAL::Surface_mesh_vtp_geodesics_3::internal::batch_threads(0));
+    std::printf("%-34s %10s %12s %14s %12s %10s %14s\n", "threads", "time_s", "speed-up", "propagations",
+                "s/field", "matrix_MB", "rows_differing");
+    for(const Batch_run* b : { &serial, &parallel })
+      std::printf("%-34zu %10.4f %12.2f %14zu %12.4f %10.1f %14zu\n", b->matrix.threads, b->time_s, serial.time_s / b->time_s,
+                  b->matrix.statistics.windows_propagated, b->time_s / batch_count,
+                  b->matrix.distances.capacity() * sizeof(double) / 1048576.0, rows_differing(b->matrix, mesh, sources));
+    std::printf("(one field alone, record_windows(false): %.4f s)\n", lean.time_s);
   }
   return 0;
 }

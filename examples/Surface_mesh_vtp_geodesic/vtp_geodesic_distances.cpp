@@ -4,6 +4,8 @@
 //   vtp_geodesic_distances [MESH] [--source S]... [--max-distance D] [--target V]...
 //                          [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]
 //                          [--output FILE] [--output-ply FILE] [--stats]
+//   vtp_geodesic_distances [MESH] --batch-sources FILE --batch-output FILE.npy [--threads N]
+//                          [--max-distance D] [--stats]
 //   vtp_geodesic_distances [MESH] --check
 //
 // MESH: OFF, OBJ, PLY or STL (by its extension); without it, a default mesh
@@ -37,6 +39,12 @@
 //                     filtered (interval comparisons), long-double, mpfr (512-bit
 //                     CGAL::Gmpfr, slow: a reference for the others); all but epick
 //                     run the default rule set, merger and wavefront
+// --batch-sources FILE   many independent fields: one per line of FILE, its
+//                     sources in the syntax of --source (one, or several separated
+//                     by spaces); computed in parallel, written by --batch-output
+// --batch-output FILE float64 NumPy .npy array of K rows (line k of --batch-sources)
+//                     and one column per vertex, inf where unreachable
+// --threads N         the threads of the batch (default: every core)
 // --stats             one JSON object of counters on standard output
 // --check             only report on the mesh, as one JSON object: components,
 //                     isolated vertices, zero-area faces, boundary loops,
@@ -57,10 +65,14 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -71,6 +83,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #ifndef SMVG_DEFAULT_MESH
@@ -93,9 +106,12 @@ const char* const usage =
   "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3]\n"
   "         [--merge order-free|order-preserving] [--management vertex|face]\n"
   "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--stats]\n"
+  "       vtp_geodesic_distances [MESH] --batch-sources FILE --batch-output FILE.npy [--threads N]\n"
+  "         [--max-distance D] [--rules ...] [--merge ...] [--management ...] [--kernel ...] [--stats]\n"
   "       vtp_geodesic_distances [MESH] --check\n";
 
 const long long max_isolines = 10000;
+const long long max_threads = 1024;
 
 // A message on one line: control characters are shown escaped.
 std::string one_line(const std::string& text)
@@ -148,12 +164,17 @@ struct Source_argument
   long long index = 0;        // vertex, face or halfedge
   std::vector<double> coordinates;
   std::string text = "0";
+  std::string what = "--source 0";   // names it in messages
 };
 
 struct Options
 {
   std::string mesh = SMVG_DEFAULT_MESH;
   std::vector<Source_argument> sources;
+  std::string batch_sources;                          // the file
+  std::vector<std::vector<Source_argument> > batch;   // its lines
+  std::string batch_output;
+  long long threads = 0;                              // 0: every core
   double max_distance = std::numeric_limits<double>::infinity();
   std::vector<long long> targets;
   bool has_path_to = false;
@@ -225,29 +246,73 @@ std::vector<std::string> split_commas(const std::string& list)
   return items;
 }
 
-Source_argument parse_source(const std::string& value)
+// A source in the syntax of --source; `option` names where it was given.
+Source_argument parse_source(const std::string& value, const std::string& option = "--source")
 {
-  const std::string syntax = "--source '" + value + "': expected V, f:F:b0,b1,b2 or e:H:t";
+  const std::string syntax = option + " '" + value + "': expected V, f:F:b0,b1,b2 or e:H:t";
   Source_argument s;
   s.text = value;
+  s.what = option + " " + value;
   if(value.size() < 2 || value[1] != ':') {
     long long x;
     if(!parse_integer(value, x)) fail(syntax);
-    s.index = parse_index(value, "--source", "a vertex index");
+    s.index = parse_index(value, option, "a vertex index");
     return s;
   }
   s.kind = value[0];
   if(s.kind != 'f' && s.kind != 'e') fail(syntax);
   const std::size_t colon = value.find(':', 2);
   if(colon == std::string::npos) fail(syntax);
-  s.index = parse_index(value.substr(2, colon - 2), "--source " + value, s.kind == 'f' ? "a face index" : "an edge index");
+  s.index = parse_index(value.substr(2, colon - 2), s.what, s.kind == 'f' ? "a face index" : "an edge index");
   for(const std::string& item : split_commas(value.substr(colon + 1)))
-    s.coordinates.push_back(parse_number(item, "--source " + value));
+    s.coordinates.push_back(parse_number(item, s.what));
   const std::size_t expected = s.kind == 'f' ? 3 : 1;
   if(s.coordinates.size() != expected)
-    fail("--source '" + value + "': expected " + std::to_string(expected) + " coordinate(s), got " +
+    fail(option + " '" + value + "': expected " + std::to_string(expected) + " coordinate(s), got " +
          std::to_string(s.coordinates.size()));
   return s;
+}
+
+// The fields of --batch-sources: one per line, its sources separated by
+// spaces or tabs (a carriage return before the newline is allowed).  An empty
+// line, a missing or unreadable file, or a NUL byte is refused.
+std::vector<std::vector<Source_argument> > read_batch_sources(const std::string& path)
+{
+  const std::string option = "--batch-sources " + path;
+  struct stat st;
+  if(::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) fail(option + " is a directory");
+  std::FILE* in = std::fopen(path.c_str(), "rb");
+  if(!in) fail(option + ": cannot read it: " + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  for(std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, in)) > 0;) text.append(buffer, n);
+  const bool error = std::ferror(in) != 0;
+  std::fclose(in);
+  if(error) fail(option + ": cannot read it");
+  if(text.find('\0') != std::string::npos) fail(option + ": not a text file (it holds a NUL byte)");
+  std::vector<std::vector<Source_argument> > fields;
+  std::size_t line_start = 0;
+  for(std::size_t line = 1; line_start < text.size(); ++line) {
+    std::size_t end = text.find('\n', line_start);
+    if(end == std::string::npos) end = text.size();
+    const std::string where = option + " line " + std::to_string(line);
+    std::vector<Source_argument> field;
+    std::string token;
+    for(std::size_t i = line_start; i <= end; ++i) {
+      const char c = i < end ? text[i] : ' ';
+      if(c == ' ' || c == '\t' || (c == '\r' && i + 1 == end)) {
+        if(!token.empty()) field.push_back(parse_source(token, where));
+        token.clear();
+      } else {
+        token += c;
+      }
+    }
+    if(field.empty()) fail(where + " is empty: each line is one field, its sources in the syntax of --source");
+    fields.push_back(std::move(field));
+    line_start = end + 1;
+  }
+  if(fields.empty()) fail(option + " is empty: each line is one field, its sources in the syntax of --source");
+  return fields;
 }
 
 void require_one_of(const std::string& option, const std::string& value, const std::vector<std::string>& choices)
@@ -265,7 +330,8 @@ Options parse(int argc, char** argv)
   bool mesh_given = false;
   const std::set<std::string> valued = { "--source", "--output", "--max-distance", "--target", "--path-to",
                                          "--path-output", "--isolines", "--isolines-output", "--output-ply",
-                                         "--rules", "--merge", "--management", "--kernel" };
+                                         "--rules", "--merge", "--management", "--kernel", "--batch-sources",
+                                         "--batch-output", "--threads" };
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool known = valued.count(a) || a == "--stats" || a == "--check";
@@ -275,6 +341,14 @@ Options parse(int argc, char** argv)
       const std::string value = argv[++i];
       if(a == "--source") o.sources.push_back(parse_source(value));
       else if(a == "--output") o.output = value;
+      else if(a == "--batch-sources") o.batch_sources = value;
+      else if(a == "--batch-output") o.batch_output = value;
+      else if(a == "--threads") {
+        long long n;
+        if(!parse_integer(value, n) || n < 1 || n > max_threads)
+          fail("--threads takes a number of threads from 1 to " + std::to_string(max_threads) + ", not '" + value + "'");
+        o.threads = n;
+      }
       else if(a == "--output-ply") o.output_ply = value;
       else if(a == "--path-output") o.path_output = value;
       else if(a == "--isolines-output") o.isolines_output = value;
@@ -326,6 +400,14 @@ Options parse(int argc, char** argv)
     }
   }
   if(o.check && o.given.size() > 1) fail("--check takes no other option, only the mesh");
+  const bool batch = o.given.count("--batch-sources") > 0;
+  if(batch != (o.given.count("--batch-output") > 0)) fail("--batch-sources and --batch-output go together");
+  if(o.given.count("--threads") && !batch) fail("--threads goes with --batch-sources");
+  if(batch)
+    for(const char* single : { "--source", "--target", "--path-to", "--isolines", "--output", "--output-ply" })
+      if(o.given.count(single))
+        fail(std::string(single) + " is for one field: --batch-sources writes its fields to --batch-output only");
+  if(batch && o.batch_sources.empty()) fail("--batch-sources takes a file name, not an empty string");
   if(o.sources.empty()) o.sources.push_back(Source_argument());
   if(o.has_path_to != (o.given.count("--path-output") > 0)) fail("--path-to and --path-output go together");
   if((o.isolines > 0) != (o.given.count("--isolines-output") > 0)) fail("--isolines and --isolines-output go together");
@@ -371,18 +453,18 @@ public:
     std::vector<double> weights;   // on the file vertices of the face
     long long f = s.index;
     if(s.kind == 'f') {
-      if(f >= nf) fail("--source " + s.text + ": face " + std::to_string(f) + " is not a face index (the mesh has " + std::to_string(nf) + " faces)");
+      if(f >= nf) fail(s.what + ": face " + std::to_string(f) + " is not a face index (the mesh has " + std::to_string(nf) + " faces)");
       double sum = 0;
       for(double b : s.coordinates) {
-        if(b < -tolerance) fail("--source " + s.text + ": barycentric coordinates must not be negative");
+        if(b < -tolerance) fail(s.what + ": barycentric coordinates must not be negative");
         sum += b;
       }
-      if(std::abs(sum - 1) > tolerance) fail("--source " + s.text + ": barycentric coordinates must sum to 1");
+      if(std::abs(sum - 1) > tolerance) fail(s.what + ": barycentric coordinates must sum to 1");
       weights = s.coordinates;
     } else {
-      if(s.index >= 3 * nf) fail("--source " + s.text + ": edge " + std::to_string(s.index) + " is not an edge index (3 per face, " + std::to_string(3 * nf) + " in all)");
+      if(s.index >= 3 * nf) fail(s.what + ": edge " + std::to_string(s.index) + " is not an edge index (3 per face, " + std::to_string(3 * nf) + " in all)");
       const double t = s.coordinates[0];
-      if(t < -tolerance || t > 1 + tolerance) fail("--source " + s.text + ": the edge parameter must lie in [0, 1]");
+      if(t < -tolerance || t > 1 + tolerance) fail(s.what + ": the edge parameter must lie in [0, 1]");
       f = s.index / 3;
       weights.assign(3, 0.);
       weights[s.index % 3] = 1 - t;
@@ -423,6 +505,28 @@ void write_polyline(Writer& out, const std::vector<Point_3>& polyline)
   out.put("\n");
 }
 
+// The K x N matrix of a batch as a NumPy .npy file (format 1.0): float64,
+// little-endian, C order, the header padded to a multiple of 64 bytes.
+void write_npy(Writer& out, const std::vector<double>& matrix, std::size_t rows, std::size_t columns)
+{
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(rows) + ", " +
+                       std::to_string(columns) + "), }";
+  const std::size_t preamble = 10;   // magic, version, header length
+  header.append(64 - (preamble + header.size() + 1) % 64, ' ');
+  header += '\n';
+  const unsigned char start[10] = { 0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<unsigned char>(header.size() & 0xff),
+                                     static_cast<unsigned char>(header.size() >> 8) };
+  out.write(start, sizeof start);
+  out.write(header.data(), header.size());
+  std::vector<unsigned char> bytes(8 * matrix.size());
+  for(std::size_t i = 0; i < matrix.size(); ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &matrix[i], 8);
+    for(int b = 0; b < 8; ++b) bytes[8 * i + b] = static_cast<unsigned char>(bits >> (8 * b));
+  }
+  out.write(bytes.data(), bytes.size());
+}
+
 // A blue (near) to red (far) ramp through green; grey where unreachable.
 void ramp(double d, double max_distance, int rgb[3])
 {
@@ -461,8 +565,101 @@ struct Results
   std::vector<long long> target_source;
   std::vector<std::vector<Point_3> > target_paths, isolines;
   std::vector<Point_3> path;
+  std::size_t batch_rows = 0;
+  std::vector<double> batch;               // batch_rows x file vertices
   std::string stats;                       // one JSON object
 };
+
+// A progress bar on standard error, drawn only if it is a terminal and the
+// batch has run for a second, redrawn at most ten times a second, erased at
+// the end.
+class Progress_bar
+{
+public:
+  Progress_bar() : m_terminal(::isatty(2) == 1), m_start(std::chrono::steady_clock::now()) {}
+
+  void operator()(std::size_t done, std::size_t total)
+  {
+    if(!m_terminal) return;
+    if(done == total) {
+      if(m_drawn > 0) std::fprintf(stderr, "\r%*s\r", m_drawn, "");
+      std::fflush(stderr);
+      return;
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    if(elapsed < 1 || elapsed < m_last_drawn + 0.1) return;
+    m_last_drawn = elapsed;
+    const int filled = static_cast<int>(width * done / total);
+    m_drawn = std::fprintf(stderr, "\rvtp_geodesic_distances: [%.*s%*s] %zu/%zu fields, %.0f s", filled,
+                           "########################################", width - filled, "", done, total, elapsed) - 1;
+    std::fflush(stderr);
+  }
+
+private:
+  static const int width = 40;
+  bool m_terminal;
+  int m_drawn = 0;            // characters on the line
+  double m_last_drawn = 0;    // seconds since the start
+  std::chrono::steady_clock::time_point m_start;
+};
+
+// Many independent fields, one per line of --batch-sources.
+template <class Geodesic>
+void run_batch(const Options& options, const Smvg_example::Triangle_mesh_file& file, const Mesh_indices& indices,
+               const Geodesic& geodesic, Results& r)
+{
+  typedef typename Geodesic::FT FT;
+  typedef typename Geodesic::Source_point Source_point;
+  typedef typename Geodesic::Face_location Model_location;
+  std::vector<std::vector<Source_point> > fields;
+  std::size_t sources = 0;
+  for(const std::vector<Source_argument>& line : options.batch) {
+    fields.emplace_back();
+    for(const Source_argument& s : line) {
+      Source_point p{Mesh::null_vertex(), Model_location()};
+      if(s.kind == 'v') p.vertex = indices.vertex(s.index, s.what.substr(0, s.what.rfind(' ')));
+      else {
+        const Face_location l = indices.location(s);
+        p.location = Model_location(l.first, {{FT(l.second[0]), FT(l.second[1]), FT(l.second[2])}});
+      }
+      fields.back().push_back(p);
+    }
+    sources += line.size();
+  }
+  namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
+  Progress_bar bar;
+  const auto matrix = geodesic.distance_matrix(fields, vtp::maximum_distance(FT(options.max_distance))
+                                                         .number_of_threads(static_cast<std::size_t>(options.threads))
+                                                         .progress(std::ref(bar)));
+  const std::size_t n = indices.number_of_vertices();   // the file's vertices come first in the mesh
+  r.batch_rows = matrix.rows;
+  r.batch.reserve(matrix.rows * n);
+  for(std::size_t k = 0; k < matrix.rows; ++k)
+    for(std::size_t j = 0; j < n; ++j) {
+      const double d = CGAL::to_double(matrix.distance(k, j));
+      r.batch.push_back(d);
+      if(!std::isinf(d)) r.max_distance = (std::max)(r.max_distance, d);
+    }
+  if(options.stats) {
+    typedef typename Geodesic::Geom_traits Traits;
+    const CGAL::Surface_mesh_vtp_geodesics_3::Statistics& s = matrix.statistics;
+    char buffer[2048];
+    std::snprintf(buffer, sizeof buffer,
+                  ", \"kernel\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"management\": \"%s\", \"vertices\": %zu, \"faces\": %zu, "
+                  "\"fields\": %zu, \"sources\": %zu, \"threads\": %zu, "
+                  "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"batch_s\": %.6f, "
+                  "\"windows_propagated\": %zu, \"peak_windows\": %zu, \"vertices_popped\": %zu, "
+                  "\"pseudo_source_emissions\": %zu, \"unreachable\": %zu, \"max_distance\": %.17g, "
+                  "\"memory_bytes\": %zu}\n",
+                  options.kernel.c_str(), Traits::Pruning_rules::name(), Traits::Secondary_merge::name(),
+                  Traits::Wavefront_management::name(), n, file.file_faces.size(), matrix.rows, sources, matrix.threads,
+                  s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
+                  s.windows_propagated, s.peak_live_windows, s.vertices_popped, s.pseudo_source_emissions,
+                  s.unreachable_vertices, r.max_distance,
+                  geodesic.memory_bytes() + matrix.distances.capacity() * sizeof(FT));
+    r.stats = "{\"mesh\": " + json_string(options.mesh) + buffer;
+  }
+}
 
 // Everything but reading the mesh and writing, for one traits class; its
 // kernel sees the mesh's points through a conversion.
@@ -486,6 +683,10 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
   // vertices are glued to their originals.
   Geodesic geodesic(mesh, CGAL::parameters::vertex_point_map(points).geom_traits(Traits())
                             .vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(file.conversion)));
+  if(!options.batch.empty()) {
+    run_batch(options, file, indices, geodesic, r);
+    return;
+  }
   for(const Source_argument& s : options.sources) {
     try {
       if(s.kind == 'v') geodesic.add_source(indices.vertex(s.index, "--source"));
@@ -494,7 +695,7 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
         geodesic.add_source(l.first, {{FT(l.second[0]), FT(l.second[1]), FT(l.second[2])}});
       }
     } catch(const std::invalid_argument& e) {
-      fail("--source " + s.text + ": " + e.what());
+      fail(s.what + ": " + e.what());
     }
   }
   std::vector<vertex_descriptor> targets;
@@ -665,7 +866,7 @@ bool standard_output_was_closed()
 int main(int argc, char** argv)
 {
   const bool stdout_closed = standard_output_was_closed();
-  const Options options = parse(argc, argv);
+  Options options = parse(argc, argv);
 
   // Every output is declared, and checked, before any work.
   Smvg_example::Triangle_mesh_file file;
@@ -680,6 +881,10 @@ int main(int argc, char** argv)
       outputs.add("--output-ply", options.output_ply, [&](Writer& out) { write_ply(out, file.mesh, indices, r); });
     if(options.has_path_to)
       outputs.add("--path-output", options.path_output, [&](Writer& out) { if(!r.path.empty()) write_polyline(out, r.path); });
+    if(options.given.count("--batch-sources")) outputs.protect(options.batch_sources, "the --batch-sources file");
+    if(options.given.count("--batch-output"))
+      outputs.add("--batch-output", options.batch_output,
+                  [&](Writer& out) { write_npy(out, r.batch, r.batch_rows, indices.number_of_vertices()); });
     if(options.isolines > 0)
       outputs.add("--isolines-output", options.isolines_output,
                   [&](Writer& out) { for(const std::vector<Point_3>& l : r.isolines) write_polyline(out, l); });
@@ -688,7 +893,7 @@ int main(int argc, char** argv)
   }
   const bool distances_on_stdout = !options.given.count("--output") && !options.given.count("--output-ply") &&
                                    !options.check && !options.stats && options.targets.empty() && !options.has_path_to &&
-                                   options.isolines == 0;
+                                   options.isolines == 0 && !options.given.count("--batch-sources");
   if(distances_on_stdout) outputs.add_standard_output([&](Writer& out) { for(double d : r.distance) write_distance(out, d); });
   if(!options.targets.empty())
     outputs.add_standard_output([&](Writer& out) {
@@ -700,6 +905,8 @@ int main(int argc, char** argv)
   if(options.stats || options.check) outputs.add_standard_output([&](Writer& out) { out.put(r.stats.c_str()); });
   if(stdout_closed && (distances_on_stdout || !options.targets.empty() || options.stats || options.check))
     fail("standard output is closed");
+
+  if(options.given.count("--batch-sources")) options.batch = read_batch_sources(options.batch_sources);
 
   std::string error;
   if(!Smvg_example::read_triangle_mesh(options.mesh, file, error)) fail(error);

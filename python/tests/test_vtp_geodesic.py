@@ -228,6 +228,42 @@ def test_sources_may_be_mixed_and_given_as_numpy_values():
     assert list(solver.nearest_source()) == [2, 2, 2, 0]
 
 
+@pytest.mark.parametrize("threads", [1, 2, 0])
+def test_distance_matrix_rows_equal_single_runs_bit_for_bit(threads):
+    _, (V, F) = cgal_mesh("elephant.off")
+    solver = vtp_geodesic.Solver(V, F)
+    fields = [0, [17, (100, (0.2, 0.3, 0.5))], 2000, (31, (0.25, 0.75, 0.0)), np.int64(5)]
+    before = solver.distances(9)
+    m = solver.distance_matrix(fields, threads=threads)
+    assert m.shape == (len(fields), len(V)) and m.dtype == np.float64
+    for k, f in enumerate(fields):
+        assert np.array_equal(m[k], vtp_geodesic.distances(V, F, f)), k
+    assert np.array_equal(solver.distances(9), before)   # the solver's own field is left alone
+    radius = 0.2 * diagonal(V)
+    bounded = solver.distance_matrix(fields[:2], max_distance=radius, threads=threads)
+    for k in range(2):
+        assert np.array_equal(bounded[k], vtp_geodesic.distances(V, F, fields[k], max_distance=radius))
+    assert np.isinf(bounded).any()
+
+
+def test_distance_matrix_refuses_bad_fields_and_threads():
+    solver = vtp_geodesic.Solver(V4, F4)
+    for call, message in [
+            (lambda: solver.distance_matrix(3), r"distance_matrix: fields must be a list of sources, not 3"),
+            (lambda: solver.distance_matrix([0, []]), r"sources is empty"),
+            (lambda: solver.distance_matrix([0, 9]), r"source 9 is not a vertex index"),
+            (lambda: solver.distance_matrix([0], threads=-1), r"threads must be an integer from 0 \(every core\) to 1024, not -1"),
+            (lambda: solver.distance_matrix([0], threads=1.5), r"threads must be an integer"),
+            (lambda: solver.distance_matrix([0], threads=True), r"threads must be an integer"),
+            (lambda: solver.distance_matrix([0], max_distance=-1), r"max_distance must be None or a non-negative number")]:
+        with pytest.raises(ValueError, match=message):
+            call()
+    assert solver.distance_matrix([]).shape == (0, 4)
+    m = solver.distance_matrix([1, 2], threads=2)
+    assert m[0, 1] == 0 and m[1, 1] == pytest.approx(math.sqrt(2))
+    assert np.array_equal(m[1], vtp_geodesic.distances(V4, F4, 2))
+
+
 def test_unreachable_vertices_are_at_infinity():
     V, F = tetrahedron()
     V2 = np.vstack([V, V + 10, [[50, 50, 50]]])   # a second tetrahedron and an isolated vertex

@@ -16,7 +16,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE
   >/dev/null
 # The programs and tests of the unit label only (not the extended sweep, the benchmark or the examples).
 cmake --build build-asan -j2 --target vtp_geodesic_distances compare_distances test_against_smsp \
-  test_analytic_metamorphic test_surface_queries test_rule_sets test_pruning_cases test_kernels test_input_handling
+  test_analytic_metamorphic test_surface_queries test_rule_sets test_pruning_cases test_kernels test_input_handling test_batch
 cd build-asan
 exclude=(-E "refined_elephant|Smsp_defects|High_precision")
 if [ "${SMVG_SANITIZE_ALL:-0}" = 1 ]; then exclude=(); fi
