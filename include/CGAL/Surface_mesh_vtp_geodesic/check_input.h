@@ -81,6 +81,7 @@ std::size_t input_vertex_number(const VertexIndexMap& vim, const Vertex& v, std:
   boundary loops and non-manifold vertices of the triangle mesh `tm`.
 
   \tparam TriangleMesh a model of `FaceListGraph`, `VertexListGraph` and `HalfedgeListGraph`
+  \param tm the mesh
   \param np optional named parameters:
     - `vertex_point_map`: the points of the vertices (default: the internal one);
     - `vertex_index_map`: numbers of the vertices, in [0, `num_vertices(tm)`); vertices with the same
