@@ -453,8 +453,8 @@ public:
         if(!labels) return;
         std::size_t* label_row = m.nearest_sources.data() + k * m.columns;
         for(std::size_t j = 0; j < m.columns; ++j) {
-          const internal_index s = w.result.nearest_source[columns[j]];
-          label_row[j] = s == Surface_mesh_vtp_geodesics_3::internal::null_index ? std::size_t(-1) : field.positions[s];
+          const internal_index nearest = w.result.nearest_source[columns[j]];
+          label_row[j] = nearest == Surface_mesh_vtp_geodesics_3::internal::null_index ? std::size_t(-1) : field.positions[nearest];
         }
       },
       progress,
