@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -224,6 +225,41 @@ TEST(Batch_options, filtered_traits_count_uncertain_decisions_across_threads)
   EXPECT_EQ(batch.load(), alone.load());
   for(std::size_t k = 0; k < sources.size(); ++k)
     for(std::size_t j = 0; j < matrix.columns; ++j) ASSERT_TRUE(same_bits(matrix.distance(k, j), rows[k][j]));
+}
+
+// Calls from several threads at once on one object, while another thread
+// queries it: they share the internal mesh, the traits and the filtered
+// traits' counter, and each gives what it gives alone.  (The ThreadSanitizer
+// job, scripts/ci/thread-sanitizer.sh, runs this test without TBB, where
+// every thread it sees is one of these std::threads.)
+TEST(Batch_options, concurrent_calls_and_queries_on_one_object)
+{
+  typedef CGAL::Surface_mesh_vtp_geodesic_filtered_traits<K> Filtered;
+  typedef CGAL::Surface_mesh_vtp_geodesic<Mesh, Filtered> Filtered_geodesic;
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh("elephant.off");
+  ASSERT_TRUE(m);
+  const std::vector<vertex_descriptor> sources = pseudo_random_vertices(*m, 4, Mesh::null_vertex(), 17);
+  std::atomic<std::size_t> alone{0}, shared{0};
+  Filtered_geodesic reference(*m, Filtered(&alone, 1e-7));
+  const Filtered_geodesic::Distance_matrix expected = reference.distance_matrix(sources, vtp::number_of_threads(1));
+  Filtered_geodesic g(*m, Filtered(&shared, 1e-7));
+  g.add_source(sources[0]);
+  g.propagate();
+  shared = 0;
+  std::vector<Filtered_geodesic::Distance_matrix> results(2);
+  std::vector<std::thread> threads;
+  for(std::size_t t = 0; t < results.size(); ++t)
+    threads.emplace_back([&, t]() { results[t] = g.distance_matrix(sources, vtp::number_of_threads(1)); });
+  double sum = 0;
+  for(int repeat = 0; repeat < 20; ++repeat)
+    for(vertex_descriptor x : vertices(*m)) sum += g.distance(x);
+  for(std::thread& t : threads) t.join();
+  EXPECT_GT(sum, 0.);
+  EXPECT_EQ(shared.load(), 2 * alone.load());
+  for(const auto& r : results) {
+    ASSERT_EQ(r.distances.size(), expected.distances.size());
+    for(std::size_t i = 0; i < r.distances.size(); ++i) ASSERT_TRUE(same_bits(r.distances[i], expected.distances[i]));
+  }
 }
 
 } // namespace
