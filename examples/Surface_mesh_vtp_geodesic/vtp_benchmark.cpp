@@ -30,18 +30,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
-#include <iterator>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#ifdef __linux__
-#include <dirent.h>
-#include <unistd.h>
-#endif
 
 typedef Smvg_example::Mesh Mesh;
 typedef Mesh::Vertex_index vertex_descriptor;
@@ -185,44 +176,10 @@ Run run_heat(Mesh& mesh, vertex_descriptor source, int repeat)
 
 // Largest |a - b| over vertices where both are finite; also counts the
 // vertices where exactly one of them is infinite.
-// The CPU seconds each thread of the process has used, by thread id, from
-// /proc/self/task (Linux; empty elsewhere).  On a shared machine the wall
-// time of a parallel run measures the scheduler's share as much as the
-// program; the busiest thread's CPU time during a batch is what its wall time
-// would be on otherwise idle cores.
-std::map<long, double> thread_cpu_seconds()
-{
-  std::map<long, double> cpu;
-#ifdef __linux__
-  const double tick = static_cast<double>(::sysconf(_SC_CLK_TCK));
-  if(DIR* tasks = ::opendir("/proc/self/task")) {
-    while(const dirent* e = ::readdir(tasks)) {
-      if(e->d_name[0] == '.') continue;
-      std::ifstream in(std::string("/proc/self/task/") + e->d_name + "/stat");
-      std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      const std::size_t close = stat.rfind(')');   // the command name may hold spaces
-      if(close == std::string::npos) continue;
-      std::istringstream fields(stat.substr(close + 2));
-      std::string f;
-      unsigned long long utime = 0, stime = 0;
-      for(int k = 3; k <= 15 && fields >> f; ++k) {
-        if(k == 14) utime = std::stoull(f);
-        if(k == 15) stime = std::stoull(f);
-      }
-      cpu[std::atol(e->d_name)] = (utime + stime) / tick;
-    }
-    ::closedir(tasks);
-  }
-#endif
-  return cpu;
-}
-
-// distance_matrix() on `threads` threads (0: every core), best of `repeat`;
-// and the CPU time of its busiest thread in that run.
+// distance_matrix() on `threads` threads (0: every core), best of `repeat`.
 struct Batch_run
 {
   double time_s = 1e300;
-  double busiest_thread_cpu_s = 0;
   CGAL::Surface_mesh_vtp_geodesic<Mesh>::Distance_matrix matrix;
 };
 
@@ -232,16 +189,9 @@ Batch_run run_batch(const CGAL::Surface_mesh_vtp_geodesic<Mesh>& geodesic, const
   namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
   Batch_run r;
   for(int i = 0; i < repeat; ++i) {
-    const std::map<long, double> before = thread_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
     r.matrix = geodesic.distance_matrix(sources, vtp::number_of_threads(threads));
-    const double t = seconds(start);
-    double busiest = 0;
-    for(const auto& c : thread_cpu_seconds()) {
-      const auto b = before.find(c.first);
-      busiest = (std::max)(busiest, c.second - (b == before.end() ? 0. : b->second));
-    }
-    if(t < r.time_s) { r.time_s = t; r.busiest_thread_cpu_s = busiest; }
+    r.time_s = (std::min)(r.time_s, seconds(start));
   }
   return r;
 }
@@ -391,16 +341,12 @@ int main(int argc, char** argv)
     const Batch_run parallel = run_batch(geodesic, sources, 0, repeat);
     std::printf("\ndistance_matrix(), %d single-source fields (vertex distances), %zu hardware threads:\n", batch_count,
                 CGAL::Surface_mesh_vtp_geodesics_3::internal::batch_threads(0));
-    std::printf("%-34s %10s %12s %16s %14s %14s %12s %10s %14s\n", "threads", "time_s", "speed-up", "busiest_cpu_s",
-                "cpu_speed-up", "propagations", "s/field", "matrix_MB", "rows_differing");
+    std::printf("%-34s %10s %12s %14s %12s %10s %14s\n", "threads", "time_s", "speed-up", "propagations",
+                "s/field", "matrix_MB", "rows_differing");
     for(const Batch_run* b : { &serial, &parallel })
-      std::printf("%-34zu %10.4f %12.2f %16.2f %14.2f %14zu %12.4f %10.1f %14zu\n", b->matrix.threads, b->time_s,
-                  serial.time_s / b->time_s, b->busiest_thread_cpu_s,
-                  b->busiest_thread_cpu_s > 0 ? serial.busiest_thread_cpu_s / b->busiest_thread_cpu_s : 0.,
+      std::printf("%-34zu %10.4f %12.2f %14zu %12.4f %10.1f %14zu\n", b->matrix.threads, b->time_s, serial.time_s / b->time_s,
                   b->matrix.statistics.windows_propagated, b->time_s / batch_count,
                   b->matrix.distances.capacity() * sizeof(double) / 1048576.0, rows_differing(b->matrix, mesh, sources));
-    std::printf("(busiest_cpu_s: the CPU time of the busiest thread during the run, what its wall time would be on idle "
-                "cores; cpu_speed-up compares it with the one-thread run's)\n");
     std::printf("(one field alone, record_windows(false): %.4f s)\n", lean.time_s);
   }
   return 0;
