@@ -20,7 +20,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE
 # The programs and tests of the unit label only (not the extended sweep, the benchmark or the examples).
 cmake --build build-asan -j2 --target vtp_geodesic_distances compare_distances test_against_smsp \
   test_analytic_metamorphic test_surface_queries test_rule_sets test_pruning_cases test_kernels test_input_handling \
-  test_degenerate_input test_graph_models
+  test_degenerate_input test_graph_models test_batch
 cd build-asan
 # Also left out: the examples (not built here) and the compile-failure checks (no code runs).
 exclude=(-E "refined_elephant|Smsp_defects|High_precision|^example_|_is_refused$")

@@ -31,6 +31,8 @@ smvg_add_gtest(test_pruning_cases unit)
 smvg_add_gtest(test_kernels unit)
 smvg_add_gtest(test_degenerate_input unit)
 smvg_add_gtest(test_input_handling unit)
+smvg_add_gtest(test_batch unit)
+smvg_use_tbb(test_batch)
 if(TARGET vtp_geodesic_distances)
   # Its PLY, path and isoline files are read back with CGAL's readers.
   target_compile_definitions(test_surface_queries PRIVATE SMVG_CLI_TOOL="$<TARGET_FILE:vtp_geodesic_distances>")
@@ -86,7 +88,8 @@ if(TARGET vtp_geodesic_distances)
                      option_values max_distance_inf output_is_input output_twice all_or_nothing standard_output
                      stats_json answer_non_manifold_vertices answer_flipped_face answer_formats answer_components
                      good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets approximate
-                     rules_unknown good_run_rule_sets kernel_unknown good_run_kernels)
+                     rules_unknown good_run_rule_sets kernel_unknown good_run_kernels
+                     batch_options good_run_batch batch_progress)
   foreach(input ${SMVG_REFUSED_INPUTS})
     list(APPEND SMVG_CLI_CASES refuse_${input})
   endforeach()
