@@ -285,7 +285,7 @@ BAD_INPUTS = [
     (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, 1, 4]]]), 0), r"F has a face with a vertex index out of range \(face 4: 4, V has 4 rows\)"),
     (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, -1, 2]]]), 0), r"F has a negative vertex index \(face 4\)"),
     (lambda: vtp_geodesic.distances(V4, F4.astype(np.uint64) + np.uint64(2**63), 0), r"out of range"),
-    (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, 2, 1]]]), 0), r"the edge between vertices 0 and 2 is shared by 3 faces \(at most 2 can share an edge\)"),
+    (lambda: vtp_geodesic.distances(V4, np.vstack([F4, [[0, 2, 1]]]), 0), r"the edge between vertices 0 and 1 is shared by 3 faces \(at most 2 can share an edge\)"),
     (lambda: vtp_geodesic.distances(V4, [[0, 0, 1]], 0), r"face 0 has the vertex 0 twice \(a degenerate face\)"),
     (lambda: vtp_geodesic.distances(MOEBIUS_V, MOEBIUS_F, 0), r"the mesh is not orientable \(like a Möbius strip\)"),
     (lambda: vtp_geodesic.distances(V4, F4, 4), r"source 4 is not a vertex index \(the mesh has 4 vertices\)"),
