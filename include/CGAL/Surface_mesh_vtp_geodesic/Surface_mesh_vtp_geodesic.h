@@ -791,17 +791,28 @@ private:
       m_vertex_index.set(v, static_cast<internal_index>(i));
       ++internal_vertices;
     }
-    m_mesh.build(m_tm, [this](vertex_descriptor v) { return m_vertex_index.find(v); }, m_vertices.size(),
-                 boost::make_function_property_map<vertex_descriptor>([this](vertex_descriptor v) -> decltype(auto) {
-                   return traits_point(v);
-                 }),
-                 m_traits);
-    m_faces.reserve(m_mesh.number_of_faces);
-    m_halfedges.reserve(3 * m_mesh.number_of_faces);
-    for(face_descriptor f : faces(m_tm)) {
-      m_face_index.set(f, static_cast<internal_index>(m_faces.size()));
-      m_faces.push_back(f);
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm)) m_halfedges.push_back(h);
+    const auto numbering =
+      m_mesh.build(m_tm, [this](vertex_descriptor v) { return m_vertex_index.find(v); }, m_vertices.size(),
+                   boost::make_function_property_map<vertex_descriptor>([this](vertex_descriptor v) -> decltype(auto) {
+                     return traits_point(v);
+                   }),
+                   m_traits);
+    // The internal mesh is renumbered for locality: the descriptors follow.
+    std::vector<vertex_descriptor> given_vertices(m_vertices.size(), Graph_traits::null_vertex());
+    given_vertices.swap(m_vertices);
+    for(std::size_t i = 0; i < given_vertices.size(); ++i) m_vertices[numbering.vertex[i]] = given_vertices[i];
+    for(vertex_descriptor v : vertices(m_tm)) m_vertex_index.set(v, numbering.vertex[m_vertex_index.find(v)]);
+    std::vector<face_descriptor> given_faces;
+    given_faces.reserve(m_mesh.number_of_faces);
+    for(face_descriptor f : faces(m_tm)) given_faces.push_back(f);
+    m_faces.resize(m_mesh.number_of_faces);
+    m_halfedges.resize(3 * m_mesh.number_of_faces);
+    for(std::size_t i = 0; i < m_faces.size(); ++i) {
+      const face_descriptor f = given_faces[numbering.input_face[i]];
+      m_faces[i] = f;
+      m_face_index.set(f, static_cast<internal_index>(i));
+      std::size_t k = 3 * i;
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm)) m_halfedges[k++] = h;
     }
     m_preprocessing_time_s = seconds_since(start);
   }

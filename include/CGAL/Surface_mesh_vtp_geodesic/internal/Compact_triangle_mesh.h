@@ -91,12 +91,20 @@ struct Compact_triangle_mesh
       fn(vertices_on_edges[*it]);
   }
 
-  // Vertex `v` of `tm` becomes vertex `vertex_index(v)`, in [0, nv): the
+  // How build() renumbered the input for locality.
+  struct Numbering
+  {
+    std::vector<Index> vertex;       // by given vertex index: the internal one
+    std::vector<Index> input_face;   // by internal face: its position in faces(tm)
+  };
+
+  // Vertex `v` of `tm` is given the index `vertex_index(v)`, in [0, nv): the
   // vertices given one index are one point of the surface (see
-  // Surface_mesh_vtp_geodesic's `vertex_index_map`).  Faces are numbered in
-  // the order of faces(tm), their halfedges from halfedge(f) on.
+  // Surface_mesh_vtp_geodesic's `vertex_index_map`).  Faces and vertices are
+  // then renumbered for locality (see renumber_for_locality()); halfedge
+  // 3f + k of internal face f is the k-th from halfedge(f) on.
   template <class TriangleMesh, class VertexIndex, class VertexPointMap, class Traits>
-  void build(const TriangleMesh& tm, VertexIndex vertex_index, std::size_t nv, VertexPointMap vpm, const Traits& traits)
+  Numbering build(const TriangleMesh& tm, VertexIndex vertex_index, std::size_t nv, VertexPointMap vpm, const Traits& traits)
   {
     typedef boost::graph_traits<TriangleMesh> GT;
     typedef typename GT::halfedge_descriptor halfedge_descriptor;
@@ -149,9 +157,11 @@ struct Compact_triangle_mesh
       }
     }
 
+    Numbering numbering = renumber_for_locality();
     build_vertex_corners();
     classify_vertices(traits);
     find_vertices_on_edges();
+    return numbering;
   }
 
   std::size_t memory_bytes() const
@@ -162,6 +172,58 @@ struct Compact_triangle_mesh
 
 private:
   void find_vertices_on_edges();
+
+  // Faces in breadth-first order across edges, vertices in the order those
+  // faces reach them.  The propagation moves from a face to its neighbours:
+  // in file order they can lie far apart in the per-face and per-halfedge
+  // arrays (the faces around a vertex of bunny00.off span a median of 45K
+  // face indices), in this order they are close.  Only the numbering
+  // changes: every face keeps its halfedges and their layouts.
+  Numbering renumber_for_locality()
+  {
+    const Index nf = static_cast<Index>(number_of_faces);
+    Numbering numbering;
+    std::vector<Index>& order = numbering.input_face;
+    order.reserve(nf);
+    std::vector<Index> new_face(nf, null_index);
+    for(Index seed = 0; seed < nf; ++seed) {
+      if(new_face[seed] != null_index) continue;
+      new_face[seed] = static_cast<Index>(order.size());
+      order.push_back(seed);
+      for(std::size_t q = order.size() - 1; q < order.size(); ++q)
+        for(Index h = 3 * order[q]; h < 3 * order[q] + 3; ++h) {
+          const Index o = opposite_halfedge[h];
+          if(o == null_index || new_face[face_of(o)] != null_index) continue;
+          new_face[face_of(o)] = static_cast<Index>(order.size());
+          order.push_back(face_of(o));
+        }
+    }
+    std::vector<Index>& new_vertex = numbering.vertex;
+    new_vertex.assign(number_of_vertices, null_index);
+    Index next_vertex = 0;
+    for(Index f : order)
+      for(Index h = 3 * f; h < 3 * f + 3; ++h)
+        if(new_vertex[origin[h]] == null_index) new_vertex[origin[h]] = next_vertex++;
+    for(Index& v : new_vertex)
+      if(v == null_index) v = next_vertex++;   // on no face
+
+    auto new_halfedge = [&](Index h) { return 3 * new_face[face_of(h)] + h % 3; };
+    std::vector<Index> old_origin, old_opposite;
+    std::vector<FT> old_length, old_x, old_y;
+    old_origin.swap(origin); old_opposite.swap(opposite_halfedge);
+    old_length.swap(length); old_x.swap(apex_x); old_y.swap(apex_y);
+    const std::size_t nh = old_origin.size();
+    origin.resize(nh); opposite_halfedge.resize(nh); length.resize(nh); apex_x.resize(nh); apex_y.resize(nh);
+    for(Index h = 0; h < static_cast<Index>(nh); ++h) {
+      const Index n = new_halfedge(h);
+      origin[n] = new_vertex[old_origin[h]];
+      opposite_halfedge[n] = old_opposite[h] == null_index ? null_index : new_halfedge(old_opposite[h]);
+      length[n] = old_length[h];
+      apex_x[n] = old_x[h];
+      apex_y[n] = old_y[h];
+    }
+    return numbering;
+  }
 
   // The power of two of `length_scale`, from the coordinates of the faces'
   // corners (in double: only their magnitude matters).
