@@ -116,9 +116,6 @@ struct Compact_triangle_mesh
     const std::size_t nh = 3 * number_of_faces;
     origin.assign(nh, null_index);
     opposite_halfedge.assign(nh, null_index);
-    length.assign(nh, FT(0));
-    apex_x.assign(nh, FT(0));
-    apex_y.assign(nh, FT(0));
 
     Descriptor_indices<TriangleMesh, halfedge_descriptor> hid(tm, halfedges(tm));
     std::vector<halfedge_descriptor> first_halfedge;
@@ -141,14 +138,24 @@ struct Compact_triangle_mesh
       ++f;
     }
 
-    choose_scale(tm, first_halfedge, vpm);
-    typename Traits::Compute_triangle_layout_2 layout = traits.compute_triangle_layout_2_object();
     for(Index fi = 0; fi < static_cast<Index>(number_of_faces); ++fi) {
       halfedge_descriptor h = first_halfedge[fi];
       for(int k = 0; k < 3; ++k, h = next(h, tm)) {
-        const Index ih = 3 * fi + k;
         halfedge_descriptor o = opposite(h, tm);
-        if(!is_border(o, tm)) opposite_halfedge[ih] = hid.find(o);
+        if(!is_border(o, tm)) opposite_halfedge[3 * fi + k] = hid.find(o);
+      }
+    }
+    Numbering numbering = renumber_for_locality();
+    length.assign(nh, FT(0));
+    apex_x.assign(nh, FT(0));
+    apex_y.assign(nh, FT(0));
+
+    choose_scale(tm, first_halfedge, vpm);
+    typename Traits::Compute_triangle_layout_2 layout = traits.compute_triangle_layout_2_object();
+    for(Index fi = 0; fi < static_cast<Index>(number_of_faces); ++fi) {
+      halfedge_descriptor h = first_halfedge[numbering.input_face[fi]];
+      for(int k = 0; k < 3; ++k, h = next(h, tm)) {
+        const Index ih = 3 * fi + k;
         typename Traits::Triangle_layout_2 l =
           layout(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)), length_scale);
         length[ih] = l.length;
@@ -157,7 +164,6 @@ struct Compact_triangle_mesh
       }
     }
 
-    Numbering numbering = renumber_for_locality();
     build_vertex_corners();
     classify_vertices(traits);
     find_vertices_on_edges();
@@ -178,7 +184,8 @@ private:
   // in file order they can lie far apart in the per-face and per-halfedge
   // arrays (the faces around a vertex of bunny00.off span a median of 45K
   // face indices), in this order they are close.  Only the numbering
-  // changes: every face keeps its halfedges and their layouts.
+  // changes: every face keeps its halfedges.  It renumbers `origin` and
+  // `opposite_halfedge`, the only halfedge arrays filled at this point.
   Numbering renumber_for_locality()
   {
     const Index nf = static_cast<Index>(number_of_faces);
@@ -208,20 +215,12 @@ private:
       if(v == null_index) v = next_vertex++;   // on no face
 
     auto new_halfedge = [&](Index h) { return 3 * new_face[face_of(h)] + h % 3; };
-    std::vector<Index> old_origin, old_opposite;
-    std::vector<FT> old_length, old_x, old_y;
-    old_origin.swap(origin); old_opposite.swap(opposite_halfedge);
-    old_length.swap(length); old_x.swap(apex_x); old_y.swap(apex_y);
-    const std::size_t nh = old_origin.size();
-    origin.resize(nh); opposite_halfedge.resize(nh); length.resize(nh); apex_x.resize(nh); apex_y.resize(nh);
-    for(Index h = 0; h < static_cast<Index>(nh); ++h) {
-      const Index n = new_halfedge(h);
-      origin[n] = new_vertex[old_origin[h]];
-      opposite_halfedge[n] = old_opposite[h] == null_index ? null_index : new_halfedge(old_opposite[h]);
-      length[n] = old_length[h];
-      apex_x[n] = old_x[h];
-      apex_y[n] = old_y[h];
-    }
+    std::vector<Index> given(origin.size());
+    for(Index h = 0; h < static_cast<Index>(given.size()); ++h) given[new_halfedge(h)] = new_vertex[origin[h]];
+    origin.swap(given);
+    for(Index h = 0; h < static_cast<Index>(given.size()); ++h)
+      given[new_halfedge(h)] = opposite_halfedge[h] == null_index ? null_index : new_halfedge(opposite_halfedge[h]);
+    opposite_halfedge.swap(given);
     return numbering;
   }
 
