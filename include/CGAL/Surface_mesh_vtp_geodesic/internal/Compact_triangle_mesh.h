@@ -91,12 +91,20 @@ struct Compact_triangle_mesh
       fn(vertices_on_edges[*it]);
   }
 
-  // Vertex `v` of `tm` becomes vertex `vertex_index(v)`, in [0, nv): the
+  // How build() renumbered the input for locality.
+  struct Numbering
+  {
+    std::vector<Index> vertex;       // by given vertex index: the internal one
+    std::vector<Index> input_face;   // by internal face: its position in faces(tm)
+  };
+
+  // Vertex `v` of `tm` is given the index `vertex_index(v)`, in [0, nv): the
   // vertices given one index are one point of the surface (see
-  // Surface_mesh_vtp_geodesic's `vertex_index_map`).  Faces are numbered in
-  // the order of faces(tm), their halfedges from halfedge(f) on.
+  // Surface_mesh_vtp_geodesic's `vertex_index_map`).  Faces and vertices are
+  // then renumbered for locality (see renumber_for_locality()); halfedge
+  // 3f + k of internal face f is the k-th from halfedge(f) on.
   template <class TriangleMesh, class VertexIndex, class VertexPointMap, class Traits>
-  void build(const TriangleMesh& tm, VertexIndex vertex_index, std::size_t nv, VertexPointMap vpm, const Traits& traits)
+  Numbering build(const TriangleMesh& tm, VertexIndex vertex_index, std::size_t nv, VertexPointMap vpm, const Traits& traits)
   {
     typedef boost::graph_traits<TriangleMesh> GT;
     typedef typename GT::halfedge_descriptor halfedge_descriptor;
@@ -108,9 +116,6 @@ struct Compact_triangle_mesh
     const std::size_t nh = 3 * number_of_faces;
     origin.assign(nh, null_index);
     opposite_halfedge.assign(nh, null_index);
-    length.assign(nh, FT(0));
-    apex_x.assign(nh, FT(0));
-    apex_y.assign(nh, FT(0));
 
     Descriptor_indices<TriangleMesh, halfedge_descriptor> hid(tm, halfedges(tm));
     std::vector<halfedge_descriptor> first_halfedge;
@@ -133,14 +138,24 @@ struct Compact_triangle_mesh
       ++f;
     }
 
-    choose_scale(tm, first_halfedge, vpm);
-    typename Traits::Compute_triangle_layout_2 layout = traits.compute_triangle_layout_2_object();
     for(Index fi = 0; fi < static_cast<Index>(number_of_faces); ++fi) {
       halfedge_descriptor h = first_halfedge[fi];
       for(int k = 0; k < 3; ++k, h = next(h, tm)) {
-        const Index ih = 3 * fi + k;
         halfedge_descriptor o = opposite(h, tm);
-        if(!is_border(o, tm)) opposite_halfedge[ih] = hid.find(o);
+        if(!is_border(o, tm)) opposite_halfedge[3 * fi + k] = hid.find(o);
+      }
+    }
+    Numbering numbering = renumber_for_locality();
+    length.assign(nh, FT(0));
+    apex_x.assign(nh, FT(0));
+    apex_y.assign(nh, FT(0));
+
+    choose_scale(tm, first_halfedge, vpm);
+    typename Traits::Compute_triangle_layout_2 layout = traits.compute_triangle_layout_2_object();
+    for(Index fi = 0; fi < static_cast<Index>(number_of_faces); ++fi) {
+      halfedge_descriptor h = first_halfedge[numbering.input_face[fi]];
+      for(int k = 0; k < 3; ++k, h = next(h, tm)) {
+        const Index ih = 3 * fi + k;
         typename Traits::Triangle_layout_2 l =
           layout(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)), length_scale);
         length[ih] = l.length;
@@ -152,6 +167,7 @@ struct Compact_triangle_mesh
     build_vertex_corners();
     classify_vertices(traits);
     find_vertices_on_edges();
+    return numbering;
   }
 
   std::size_t memory_bytes() const
@@ -162,6 +178,51 @@ struct Compact_triangle_mesh
 
 private:
   void find_vertices_on_edges();
+
+  // Faces in breadth-first order across edges, vertices in the order those
+  // faces reach them.  The propagation moves from a face to its neighbours:
+  // in file order they can lie far apart in the per-face and per-halfedge
+  // arrays (the faces around a vertex of bunny00.off span a median of 45K
+  // face indices), in this order they are close.  Only the numbering
+  // changes: every face keeps its halfedges.  It renumbers `origin` and
+  // `opposite_halfedge`, the only halfedge arrays filled at this point.
+  Numbering renumber_for_locality()
+  {
+    const Index nf = static_cast<Index>(number_of_faces);
+    Numbering numbering;
+    std::vector<Index>& order = numbering.input_face;
+    order.reserve(nf);
+    std::vector<Index> new_face(nf, null_index);
+    for(Index seed = 0; seed < nf; ++seed) {
+      if(new_face[seed] != null_index) continue;
+      new_face[seed] = static_cast<Index>(order.size());
+      order.push_back(seed);
+      for(std::size_t q = order.size() - 1; q < order.size(); ++q)
+        for(Index h = 3 * order[q]; h < 3 * order[q] + 3; ++h) {
+          const Index o = opposite_halfedge[h];
+          if(o == null_index || new_face[face_of(o)] != null_index) continue;
+          new_face[face_of(o)] = static_cast<Index>(order.size());
+          order.push_back(face_of(o));
+        }
+    }
+    std::vector<Index>& new_vertex = numbering.vertex;
+    new_vertex.assign(number_of_vertices, null_index);
+    Index next_vertex = 0;
+    for(Index f : order)
+      for(Index h = 3 * f; h < 3 * f + 3; ++h)
+        if(new_vertex[origin[h]] == null_index) new_vertex[origin[h]] = next_vertex++;
+    for(Index& v : new_vertex)
+      if(v == null_index) v = next_vertex++;   // on no face
+
+    auto new_halfedge = [&](Index h) { return 3 * new_face[face_of(h)] + h % 3; };
+    std::vector<Index> given(origin.size());
+    for(Index h = 0; h < static_cast<Index>(given.size()); ++h) given[new_halfedge(h)] = new_vertex[origin[h]];
+    origin.swap(given);
+    for(Index h = 0; h < static_cast<Index>(given.size()); ++h)
+      given[new_halfedge(h)] = opposite_halfedge[h] == null_index ? null_index : new_halfedge(opposite_halfedge[h]);
+    opposite_halfedge.swap(given);
+    return numbering;
+  }
 
   // The power of two of `length_scale`, from the coordinates of the faces'
   // corners (in double: only their magnitude matters).
