@@ -221,6 +221,15 @@ std::vector<Point_argument> read_sources(py::handle h)
   return sources;
 }
 
+// The tool's --approximate: 0 (exact) or a positive relative error bound.
+double read_approximate(const py::object& h)
+{
+  const double e = PyFloat_AsDouble(h.ptr());
+  if(PyErr_Occurred()) PyErr_Clear();
+  else if(e >= 0 && e < infinity) return e;   // also refuses NaN
+  throw std::invalid_argument("approximate must be a finite non-negative number (0: exact), not " + text_of(h));
+}
+
 double read_maximum_distance(const py::object& h)
 {
   if(h.is_none()) return infinity;
@@ -286,7 +295,8 @@ public:
   }
 
   // Sets the sources and propagates; the vertex distances, by row of V.
-  std::vector<double> distances(const std::vector<Point_argument>& sources, double maximum_distance, bool record_windows)
+  std::vector<double> distances(const std::vector<Point_argument>& sources, double maximum_distance, bool record_windows,
+                                double approximate)
   {
     std::vector<Geodesic::Face_location> locations;   // checked before any change
     for(const Point_argument& s : sources) locations.push_back(location(s, "source"));
@@ -299,7 +309,7 @@ public:
                                               : m_geodesic->add_source(locations[i]);
       if(added) m_argument_of_source.push_back(static_cast<long long>(i));
     }
-    m_geodesic->propagate(vtp::maximum_distance(maximum_distance).record_windows(record_windows));
+    m_geodesic->propagate(vtp::maximum_distance(maximum_distance).record_windows(record_windows).approximation(approximate));
     std::vector<double> d;
     d.reserve(m_soup->vertex_of_row.size());
     for(vertex_descriptor w : m_soup->vertex_of_row) d.push_back(m_geodesic->distance(w));
@@ -385,6 +395,16 @@ public:
     return r;
   }
 
+  std::vector<double> error_bound()
+  {
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lock(m_mutex);
+    check_propagated("error_bound");
+    std::vector<double> r;
+    for(vertex_descriptor w : m_soup->vertex_of_row) r.push_back(m_geodesic->error_bound(w));
+    return r;
+  }
+
   py::dict stats()
   {
     CGAL::Surface_mesh_vtp_geodesics_3::Statistics s;
@@ -407,6 +427,7 @@ public:
     d["pruned_edge_trimming"] = s.pruned_edge_trimming;
     d["pruned_vertex_check"] = s.pruned_vertex_check;
     d["pruned_repeated_crossing"] = s.pruned_repeated_crossing;
+    d["merged_windows"] = s.merged_windows;
     d["pruned_beyond_maximum_distance"] = s.pruned_beyond_maximum_distance;
     d["dropped_degenerate"] = s.dropped_degenerate;
     d["recorded_windows"] = s.recorded_windows;
@@ -507,15 +528,19 @@ and the other methods answer for the sources of the last distances() call.
 Calls from several threads are serialized; the propagation releases the GIL.)doc")
     .def(py::init([](py::handle v, py::handle f) { return new Solver(v, f); }), py::arg("V"), py::arg("F"))
     .def("distances",
-         [](Solver& s, py::handle sources, py::object max_distance) {
+         [](Solver& s, py::handle sources, py::object max_distance, py::object approximate) {
            const std::vector<Point_argument> parsed = read_sources(sources);
-           return vector_array(s.distances(parsed, read_maximum_distance(max_distance), true));
+           return vector_array(s.distances(parsed, read_maximum_distance(max_distance), true, read_approximate(approximate)));
          },
-         py::arg("sources"), py::kw_only(), py::arg("max_distance") = py::none(),
+         py::arg("sources"), py::kw_only(), py::arg("max_distance") = py::none(), py::arg("approximate") = 0.0,
          R"doc(Propagates from `sources` (a vertex index, a (face, (b0, b1, b2)) tuple, or a list
 of them) and returns the distance of every vertex, a float64 array of length n.
 With max_distance, vertices farther than it get inf and the propagation stops
-there. Every later query refers to these sources.)doc")
+there. With approximate=eps > 0, MMP's approximation: every distance d satisfies
+d <= D and D - d <= error_bound() <= eps * d, D the exact one. Every later query
+refers to these sources.)doc")
+    .def("error_bound", [](Solver& s) { return vector_array(s.error_bound()); },
+         "For every vertex, the bound of the last distances(): D - d <= error_bound (0 when exact).")
     .def("distance_matrix",
          [](Solver& s, py::handle fields, py::object max_distance, py::handle threads) {
            if(!is_sequence(fields) && !py::isinstance<py::array>(fields))
@@ -580,15 +605,17 @@ at its first position.)doc")
     .def_property_readonly("number_of_faces", &Solver::number_of_faces);
 
   m.def("distances",
-        [](py::handle v, py::handle f, py::handle sources, py::object max_distance) {
+        [](py::handle v, py::handle f, py::handle sources, py::object max_distance, py::object approximate) {
           const std::vector<Point_argument> parsed = read_sources(sources);
-          const double bound = read_maximum_distance(max_distance);
+          const double bound = read_maximum_distance(max_distance), eps = read_approximate(approximate);
           Solver s(v, f);
-          return vector_array(s.distances(parsed, bound, false));   // vertex distances only: no windows kept
+          return vector_array(s.distances(parsed, bound, false, eps));   // vertex distances only: no windows kept
         },
         py::arg("V"), py::arg("F"), py::arg("sources"), py::kw_only(), py::arg("max_distance") = py::none(),
+        py::arg("approximate") = 0.0,
         R"doc(The exact geodesic distance from every vertex of the mesh (V, F) to the nearest of
 `sources` (a vertex index, a (face, (b0, b1, b2)) tuple, or a list of them): a
 float64 array of length n, inf where no source is reachable. With max_distance,
-vertices farther than it get inf and the propagation stops there.)doc");
+vertices farther than it get inf and the propagation stops there. With
+approximate=eps > 0, MMP's approximation: d <= D and D - d <= eps * d.)doc");
 }

@@ -277,6 +277,25 @@ def test_unreachable_vertices_are_at_infinity():
     assert solver.distances(8)[8] == 0   # an isolated source reaches only itself
 
 
+def test_approximate_distances_are_bounded_below_the_exact_ones():
+    _, (V, F) = cgal_mesh("elephant.off")
+    exact = vtp_geodesic.distances(V, F, 0)
+    for eps in (1e-2, 1e-3):
+        d = vtp_geodesic.distances(V, F, 0, approximate=eps)
+        assert (d <= exact * (1 + 1e-12)).all()
+        assert (exact - d <= eps * d + 1e-12).all()
+        solver = vtp_geodesic.Solver(V, F)
+        assert np.array_equal(solver.distances(0, approximate=eps), d)
+        bound = solver.error_bound()
+        assert (exact - d <= bound + 1e-12).all() and (bound <= eps * d + 1e-12).all()
+        assert solver.stats()["merged_windows"] > 0
+    assert np.array_equal(vtp_geodesic.distances(V, F, 0, approximate=0), exact)
+    with pytest.raises(ValueError, match=r"approximate must be a finite non-negative number \(0: exact\), not -1"):
+        vtp_geodesic.distances(V, F, 0, approximate=-1)
+    with pytest.raises(ValueError, match=r"approximate must be a finite non-negative number"):
+        vtp_geodesic.Solver(V, F).distances(0, approximate=float("nan"))
+
+
 def test_flipped_faces_and_pinch_vertices_are_answered():
     # Face 0 flipped: the faces are oriented, the distances are the tetrahedron's.
     flipped = F4.copy()
