@@ -243,7 +243,6 @@ private:
     w.source = m_result.nearest_source[v];
     return w;
   }
-   // face, source, point in the face
 
   static bool face_order(const Face_source& a, const Face_source& b) { return std::get<0>(a) < std::get<0>(b); }
 

@@ -604,7 +604,12 @@ private:
     for(Index i = list.head; i != null_index;) {
       const Index j = m_arena[i].next;
       if(j == null_index) break;
+      const std::uint32_t hops = (std::min)(m_arena[i].hops, m_arena[j].hops);
       if(merging.merge(m_arena[i], m_arena[j])) {
+        // The merged pencil's rays are new: what the old rays crossed does
+        // not bound them (see emit_part), only the fewer hops of the two.
+        m_arena[i].turns = 0;
+        m_arena[i].hops = hops;
         m_arena.unlink(list, j);
         m_arena.release(j);
         ++m_stats->merged_windows;
