@@ -560,6 +560,54 @@ TEST(Zero_area_faces, paths_through_coincident_vertices_found_by_fuzzing)
   }
 }
 
+// Found by fuzz_read_mesh (a binary STL): a cluster of faces 1e-31 across,
+// 1.9e31 from the source, glued to it at pinch vertices.  Every distance in
+// the cluster is the same double, the walk from term to term went round in
+// circles there and threw; a path along edges whose every step is tight to
+// rounding is a shortest path to rounding.
+TEST(Non_manifold_vertices, paths_through_a_cluster_whose_distances_tie_to_rounding)
+{
+  const std::vector<Point_3> points = {
+    Point_3(-1, -1, -1.9280020297837463e+31),
+    Point_3(3.0824362319753001e-41, 1, -1.0000003576278687),
+    Point_3(1, -1, -1),
+    Point_3(-1, 1, -1),
+    Point_3(1, 1, -1),
+    Point_3(-1, -1, -1),
+    Point_3(-1, -1, 1),
+    Point_3(-1, 1, 1),
+    Point_3(1.1754943508222875e-38, 5.8315540060324419e-39, 1.7586497514255317e-38),
+    Point_3(3.2441361879839703e-19, 4.4841550858394146e-44, 0),
+    Point_3(1.7586497514255317e-38, 1.7586497514255317e-38, 5.8315540060324419e-39),
+    Point_3(1.7586497514255317e-38, 5.8315540060324419e-39, 5.8315540060324419e-39),
+    Point_3(3.2441361879839703e-19, -4.4841550858394146e-44, 2.6764800668604006e-43),
+    Point_3(1.7586497514255317e-38, 1.7586497514255317e-38, 1.7586497514255317e-38),
+    Point_3(5.8315540060324419e-39, 1.7586497514255317e-38, 5.8315540060324419e-39),
+    Point_3(1.7586497514255317e-38, 1.1479437019748901e-41, 0),
+    Point_3(0, 2.2779507836064226e-41, 2.2779507836064226e-41),
+    Point_3(2.2779507836064226e-41, 2.2779507836064226e-41, 6.8697255915059832e-41),
+    Point_3(1, 1, 1),
+    Point_3(1, -1, 1)};
+  const std::vector<std::array<std::size_t, 3> > triangles = {{{0, 1, 2}}, {{2, 3, 4}}, {{5, 6, 3}}, {{3, 6, 7}}, {{2, 8, 9}}, {{10, 11, 12}}, {{13, 14, 12}}, {{15, 16, 17}}, {{18, 6, 19}}, {{18, 7, 6}}};
+  Mesh m;
+  const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
+  Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
+  g.add_source(Soup::vd(0));
+  g.propagate();
+  std::size_t reached = 0;
+  for(vertex_descriptor v : vertices(m)) {
+    std::vector<Point_3> path;
+    ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << "vertex " << std::size_t(v);
+    if(std::isinf(g.distance(v))) { EXPECT_TRUE(path.empty()); continue; }
+    ++reached;
+    double length = 0;
+    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    EXPECT_NEAR(length, g.distance(v), 1e-14 * g.distance(v)) << "vertex " << std::size_t(v);
+    EXPECT_EQ(path.back(), points[0]);
+  }
+  EXPECT_GT(reached, 10u);
+}
+
 // A needle cone: six faces round an apex far above a small rim, an angle
 // sum of 3.2e-5 rad.  Rays that went once round the apex crossed one of its
 // edges twice and carry no shortest path; before that rule, about 36 /

@@ -16,8 +16,11 @@
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
 
+#include <algorithm>
 #include <array>
+#include <cfloat>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -40,13 +43,16 @@ struct Path_event
 // A crossing this close to an end of the edge passes through the vertex.
 inline double relative_vertex_snapping_tolerance() { return 1e-12; }
 
-// Calls emit(event) for each event of the shortest path from b in f to the
-// nearest source, the last being the source; returns false (no event) if
-// no source is reachable within the exact bound.  Throws if the walk does
-// not reach a source in a number of steps no shortest path needs.
-template <class FT, class Emit>
-bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, std::array<FT, 3> b, Emit emit)
+enum class Walk_outcome { reached, unreachable, dead_end };
+
+// The walk from b in f to a source, each step to the smallest term; the
+// events go to `events`.  A dead end: no term left, or more steps than a
+// shortest path needs.
+template <class FT>
+Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, std::array<FT, 3> b,
+                              std::vector<Path_event<FT> >& events)
 {
+  auto emit = [&](const Path_event<FT>& e) { events.push_back(e); };
   typedef Distance_witness<FT> Witness;
   typedef Path_event<FT> Event;
   const Compact_triangle_mesh<FT>& mesh = field.mesh();
@@ -55,8 +61,8 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, s
   for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) v = mesh.origin[3 * f + k];
   // Start in the face the witness lies in (another one for a point of a zero-area face).
   const FT start = v != null_index ? field.vertex_distance(v) : field.best_at_point(f, b).value;
-  if(!field.is_exact(start)) return false;
-  if(start == FT(0)) return true;   // at a source: the path is the point itself
+  if(!field.is_exact(start)) return Walk_outcome::unreachable;
+  if(start == FT(0)) return Walk_outcome::reached;   // at a source: the path is the point itself
 
   Index excluded = null_index;   // the halfedge the walk just crossed, seen from the new face
   std::vector<Index> walked;     // the vertices passed
@@ -65,20 +71,20 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, s
   for(std::size_t step = 0; step < max_steps; ++step) {
     Witness w;
     if(v != null_index) {
-      if(field.is_vertex_source(v) && field.vertex_distance(v) == FT(0)) return true;
+      if(field.is_vertex_source(v) && field.vertex_distance(v) == FT(0)) return Walk_outcome::reached;
       w = field.best_at_vertex(v, f, walked);
     } else {
       w = field.best_in_face(f, b, excluded, null_index, walked);
     }
     switch(w.kind) {
     case Witness::Kind::none:
-      throw std::runtime_error("Surface_mesh_vtp_geodesic: a shortest path could not be traced back");
+      return Walk_outcome::dead_end;
     case Witness::Kind::source: {
       Event e{Event::Kind::source_in_face};
       e.face = f;
       e.barycentric = w.source_barycentric;
       emit(e);
-      return true;
+      return Walk_outcome::reached;
     }
     case Witness::Kind::vertex: {
       v = w.vertex;
@@ -120,7 +126,85 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, s
     }
     }
   }
-  throw std::runtime_error("Surface_mesh_vtp_geodesic: tracing a shortest path did not reach a source");
+  return Walk_outcome::dead_end;
+}
+
+// A path along edges from vertex `start` to a vertex source whose every step
+// u -> w is tight, D(w) + |uw| = D(u) to rounding: its length is D(start) to
+// rounding.  Breadth-first; false if there is none.
+template <class FT>
+bool tight_edge_path(const Surface_distance_field<FT>& field, Index start, std::vector<Index>& path)
+{
+  const Compact_triangle_mesh<FT>& mesh = field.mesh();
+  const FT one_plus_tie = FT(1) + FT(64 * DBL_EPSILON * relative_precision<FT>());
+  std::vector<Index> parent(mesh.number_of_vertices, null_index);
+  std::vector<Index> queue(1, start);
+  parent[start] = start;
+  for(std::size_t i = 0; i < queue.size(); ++i) {
+    const Index u = queue[i];
+    if(field.is_vertex_source(u) && field.vertex_distance(u) == FT(0)) {
+      path.clear();
+      for(Index x = u; x != start; x = parent[x]) path.push_back(x);
+      path.push_back(start);
+      std::reverse(path.begin(), path.end());
+      return true;
+    }
+    const FT bound = field.vertex_distance(u) * one_plus_tie;
+    for(Index c = mesh.corner_begin[u]; c < mesh.corner_begin[u + 1]; ++c) {
+      const Index h = mesh.corners[c], hp = prev_halfedge(h);
+      const std::pair<Index, FT> steps[] = { {mesh.origin[next_halfedge(h)], mesh.length[h]}, {mesh.origin[hp], mesh.length[hp]} };
+      for(const std::pair<Index, FT>& w : steps)
+        if(parent[w.first] == null_index && field.vertex_distance(w.first) + w.second <= bound) {
+          parent[w.first] = u;
+          queue.push_back(w.first);
+        }
+    }
+  }
+  return false;
+}
+
+// Calls emit(event) for each event of the shortest path from b in f to the
+// nearest source, the last being the source; returns false (no event) if
+// no source is reachable within the exact bound.  Where distances tie to
+// rounding (a cluster of vertices far smaller than its distance to the
+// source), the walk from term to term can go round in circles and end where
+// no term is left; then a path along tight edges (see tight_edge_path) is a
+// shortest path to rounding.  Throws if there is neither.
+template <class FT, class Emit>
+bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, const std::array<FT, 3>& b, Emit emit)
+{
+  typedef Path_event<FT> Event;
+  std::vector<Event> events;
+  const Walk_outcome o = walk_to_a_source(field, f, b, events);
+  if(o == Walk_outcome::unreachable) return false;
+  if(o == Walk_outcome::dead_end) {
+    const Compact_triangle_mesh<FT>& mesh = field.mesh();
+    const FT one_plus_tie = FT(1) + FT(64 * DBL_EPSILON * relative_precision<FT>());
+    Index start = null_index;   // the query's vertex, or a corner of f a tight step away
+    bool at_vertex = false;
+    for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) { start = mesh.origin[3 * f + k]; at_vertex = true; }
+    if(!at_vertex) {
+      std::array<FT, 3> p = b;
+      const FT d = field.best_at_point(f, p).value;
+      for(int k = 0; k < 3 && start == null_index; ++k) {
+        FT x, y;
+        point_in_halfedge_frame(mesh, 3 * f + k, b, x, y);
+        const Index u = mesh.origin[3 * f + k];
+        if(field.vertex_distance(u) + CGAL::sqrt(x * x + y * y) <= d * one_plus_tie) start = u;
+      }
+    }
+    std::vector<Index> path;
+    if(start == null_index || !tight_edge_path(field, start, path))
+      throw std::runtime_error("Surface_mesh_vtp_geodesic: a shortest path could not be traced back");
+    events.clear();
+    for(std::size_t i = at_vertex ? 1 : 0; i < path.size(); ++i) {
+      Event e{Event::Kind::vertex};
+      e.vertex = path[i];
+      events.push_back(e);
+    }
+  }
+  for(const Event& e : events) emit(e);
+  return true;
 }
 
 } // namespace internal
