@@ -2,12 +2,15 @@
 # CI: builds the two libFuzzer targets of fuzz/ (clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer) in build-fuzz and runs each from its committed
 # corpus (fuzz/corpus/<target>, copied: new inputs do not go into the tree)
-# for SMVG_FUZZ_SECONDS (default 60) seconds.  Fails on any crash, sanitizer
+# for SMVG_FUZZ_SECONDS (default 60) seconds, with the fixed seed
+# SMVG_FUZZ_SEED (default 1), so that CI explores the same inputs on every
+# run (the long sessions of fuzz/README.md explore).  Fails on any crash, sanitizer
 # report, leak, timeout (10 s per input) or out-of-memory (2 GB); the input
 # is kept in build-fuzz/artifacts/<target>/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds="${SMVG_FUZZ_SECONDS:-60}"
+seed="${SMVG_FUZZ_SEED:-1}"
 cxx="${SMVG_FUZZ_CXX:-clang++-14}"
 if ! command -v "$cxx" >/dev/null; then
   echo "fuzz.sh: $cxx not found (Debian: apt-get install clang-14 libclang-rt-14-dev)" >&2
@@ -22,7 +25,7 @@ for target in fuzz_read_mesh fuzz_random_mesh; do
   mkdir -p "build-fuzz/artifacts/$target"
   echo "fuzz.sh: $target for $seconds s from $(ls "$corpus" | wc -l) inputs"
   log="build-fuzz/$target.log"
-  if ! "build-fuzz/$target" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "build-fuzz/$target" "$corpus" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
        -artifact_prefix="build-fuzz/artifacts/$target/" -print_final_stats=1 >"$log" 2>&1; then
     cat "$log"
     echo "fuzz.sh: $target failed; the input is in build-fuzz/artifacts/$target/" >&2
