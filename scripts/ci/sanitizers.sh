@@ -18,12 +18,10 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -DCGAL_NDEBUG -O1" \
   >/dev/null
 # The programs and tests of the unit label only (not the extended sweep, the benchmark or the examples).
-cmake --build build-asan -j2 --target vtp_geodesic_distances compare_distances test_against_smsp \
-  test_analytic_metamorphic test_surface_queries test_rule_sets test_pruning_cases test_kernels test_input_handling \
-  test_degenerate_input test_graph_models test_batch
+cmake --build build-asan -j2 --target smvg_sanitized_programs
 cd build-asan
 # Also left out: the examples (not built here) and the compile-failure checks (no code runs).
-exclude=(-E "refined_elephant|Smsp_defects|High_precision|^example_|_is_refused$")
+exclude=(-E "refined_elephant|Smsp_defects|High_precision|Approximation.*(bunny00|blade)|^example_|_is_refused$")
 if [ "${SMVG_SANITIZE_ALL:-0}" = 1 ]; then exclude=(-E "^example_|_is_refused$"); fi
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -L unit "${exclude[@]}" --output-on-failure -j2

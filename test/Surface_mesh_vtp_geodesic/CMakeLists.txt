@@ -108,3 +108,13 @@ if(TARGET vtp_geodesic_distances)
 else()
   message(STATUS "vtp_geodesic_distances not defined: the command-line tests are skipped")
 endif()
+
+# The programs of the unit label that scripts/ci/sanitizers.sh builds and
+# runs, as one target: the top-level Makefile builds several --target
+# arguments one after the other, the dependencies of one target in parallel.
+add_custom_target(smvg_sanitized_programs)
+add_dependencies(smvg_sanitized_programs test_against_smsp test_analytic_metamorphic test_surface_queries test_rule_sets
+  test_pruning_cases test_kernels test_input_handling test_degenerate_input test_graph_models test_batch test_approximation)
+if(TARGET vtp_geodesic_distances)
+  add_dependencies(smvg_sanitized_programs vtp_geodesic_distances compare_distances)
+endif()
