@@ -353,10 +353,7 @@ public:
     m_statistics.preprocessing_time_s = m_preprocessing_time_s;
     m_field.reset();
     m_propagation.run(m_request, m_result, m_statistics);
-    for(std::size_t i = 0; i < m_vertices.size(); ++i)
-      if(m_vertices[i] != Graph_traits::null_vertex() &&
-         !(m_result.distance[i] < Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()))
-        ++m_statistics.unreachable_vertices;
+    m_statistics.unreachable_vertices = unreachable_vertices(m_result);
     if(m_request.record_windows)
       m_field.reset(new Field(m_mesh, m_result, m_request.sources));
     m_statistics.propagation_time_s = seconds_since(start);

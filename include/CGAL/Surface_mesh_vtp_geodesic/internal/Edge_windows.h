@@ -146,8 +146,9 @@ public:
   }
 
   // Whether enough windows came since the last `settle` to pay for another:
-  // twice the number held then, so that each sweep (of the windows held and
-  // of the wavefront, for its bound) is paid by as many additions.
+  // more than three times the number held then, so that each sweep (of the
+  // windows held and of the wavefront, for its bound) is paid by more
+  // additions than it visits.
   bool wants_settling() const { return m_windows > 3 * m_windows_after_settling + 16384; }
 
   // Settles the propagated windows shorter, by the margin, than `bound`
@@ -177,7 +178,6 @@ public:
     m_in_use.resize(kept_edges);
     m_windows_after_settling = m_windows;
   }
-
 
   // The engine is about to propagate the window i: is it still wanted?
   bool is_removed(Index i) const { return m_state[i] == State::removed; }

@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cfloat>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -136,7 +135,7 @@ template <class FT>
 bool tight_edge_path(const Surface_distance_field<FT>& field, Index start, std::vector<Index>& path)
 {
   const Compact_triangle_mesh<FT>& mesh = field.mesh();
-  const FT one_plus_tie = FT(1) + FT(64 * DBL_EPSILON * relative_precision<FT>());
+  const FT one_plus_tie = FT(1) + field.tie();
   std::vector<Index> parent(mesh.number_of_vertices, null_index);
   std::vector<Index> queue(1, start);
   parent[start] = start;
@@ -179,7 +178,7 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, c
   if(o == Walk_outcome::unreachable) return false;
   if(o == Walk_outcome::dead_end) {
     const Compact_triangle_mesh<FT>& mesh = field.mesh();
-    const FT one_plus_tie = FT(1) + FT(64 * DBL_EPSILON * relative_precision<FT>());
+    const FT one_plus_tie = FT(1) + field.tie();
     Index start = null_index;   // the query's vertex, or a corner of f a tight step away
     bool at_vertex = false;
     for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) { start = mesh.origin[3 * f + k]; at_vertex = true; }

@@ -91,6 +91,8 @@ public:
   const FT& vertex_distance(Index v) const { return m_result.distance[v]; }
   bool is_vertex_source(Index v) const { return m_is_vertex_source[v] != 0; }
   const FT& exact_bound() const { return m_result.exact_bound; }
+  // Relative: terms this close are tied (64 ulps of FT).
+  const FT& tie() const { return m_tie; }
 
   // A finite distance within the bound of a bounded or targeted propagation.
   bool is_exact(const FT& d) const { return d < internal::infinity<FT>() && d <= exact_bound(); }

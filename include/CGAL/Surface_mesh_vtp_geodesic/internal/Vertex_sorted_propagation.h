@@ -103,7 +103,7 @@ public:
     : m_mesh(mesh),
       m_relative_length_tolerance(FT(traits.relative_window_length_tolerance())),
       m_relative_proximity_tolerance(FT(traits.relative_vertex_proximity_tolerance())),
-      m_one_minus_rounding(FT(1) - FT(8 * DBL_EPSILON * relative_precision<FT>())),
+      m_rounding(FT(8 * DBL_EPSILON * relative_precision<FT>())),
       m_margin(traits.path_length_comparison_object())
   {}
 
@@ -124,7 +124,7 @@ public:
     m_nearest_source = &result.nearest_source;
     m_error = &result.error_bound;
     m_approximation = request.approximation;
-    m_approximation.rounding = FT(8 * DBL_EPSILON * relative_precision<FT>());
+    m_approximation.rounding = m_rounding;
     m_stats = &stats;
     result.distance.assign(nv, infinity());
     result.nearest_source.assign(nv, null_index);
@@ -392,7 +392,7 @@ private:
     // Again only if its distance improved by more than rounding: the windows
     // of a sub-rounding improvement would tie with those already sent (and
     // be kept beside them: pruning needs a strict win).
-    if(!(sigma < m_emitted_sigma[v] * m_one_minus_rounding)) return;
+    if(!(sigma < m_emitted_sigma[v] * (FT(1) - m_rounding))) return;
     m_emitted_sigma[v] = sigma;
     m_secondary = false;   // new windows go first in a waiting list (Section 5.2)
     ++m_stats->pseudo_source_emissions;
@@ -813,9 +813,9 @@ private:
   // MMP's trimming in its place (VTP-Trimming).
   Pair_outcome check_pair(Window& a, Window& b)
   {
-    if(!Rules::pairwise_trimming || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
-      return check_window_pair(a, b, m_margin);
-    { const Pair_outcome c = check_window_pair(a, b, m_margin); if(c != Pair_outcome::keep_both) return c; }
+    const Pair_outcome c = check_window_pair(a, b, m_margin);
+    if(!Rules::pairwise_trimming || c != Pair_outcome::keep_both || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
+      return c;
     const FT a0 = a.b0, a1 = a.b1, b0 = b.b0, b1 = b.b1;
     const Pair_outcome o = trim_window_pair(a, b, m_margin);
     if(o != Pair_outcome::keep_both || a.b0 != a0 || a.b1 != a1 || b.b0 != b0 || b.b1 != b1) ++m_stats->pruned_edge_trimming;
@@ -973,7 +973,7 @@ private:
   const Mesh& m_mesh;
   const FT m_relative_length_tolerance;
   const FT m_relative_proximity_tolerance;
-  const FT m_one_minus_rounding;   // 1 - 8 ulps of FT
+  const FT m_rounding;   // 8 ulps of FT, relative
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
   std::vector<FT>* m_distance = nullptr;
   std::vector<Index>* m_nearest_source = nullptr;
