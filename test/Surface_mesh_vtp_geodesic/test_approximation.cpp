@@ -34,13 +34,6 @@ std::vector<double> distances_of(const Geodesic& g, const Mesh& m)
   return d;
 }
 
-double polyline_length(const std::vector<Point_3>& p)
-{
-  double l = 0;
-  for(std::size_t i = 1; i < p.size(); ++i) l += std::sqrt(CGAL::squared_distance(p[i - 1], p[i]));
-  return l;
-}
-
 // D~ <= D, D - D~ <= error_bound(v) <= epsilon D~ at every vertex, up to rounding.
 ::testing::AssertionResult bounds_hold(const Geodesic& g, const Mesh& m, const std::vector<double>& exact, double epsilon)
 {

@@ -157,8 +157,7 @@ std::vector<int> border_edges(const Soup& s, std::size_t k)
                                            << std::setprecision(17) << dq << ", straight line " << eq;
     std::vector<Point_3> path;
     g.shortest_path_points_to_source_points(q, std::back_inserter(path));
-    double length = 0;
-    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    const double length = polyline_length(path);
     if(!(std::abs(length - dq) <= tol))
       return ::testing::AssertionFailure() << "path from face " << std::size_t(q.first) << ": length "
                                            << std::setprecision(17) << length << ", distance " << dq;
@@ -439,7 +438,7 @@ Field_sample sample(const Mesh& m, double factor)
   std::vector<Point_3> path;
   g.shortest_path_points_to_source_points(Face_location(Mesh::Face_index(2000), {{0.6, 0.3, 0.1}}), std::back_inserter(path));
   for(Point_3& p : path) p = Point_3(p.x() / factor, p.y() / factor, p.z() / factor);
-  for(std::size_t i = 1; i < path.size(); ++i) r.path_length += euclid(path[i - 1], path[i]);
+  r.path_length = polyline_length(path);
   g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::maximum_distance(0.3 * factor));
   for(vertex_descriptor v : vertices(m))
     if(std::isfinite(g.distance(v))) r.bounded_max = std::max(r.bounded_max, g.distance(v));
@@ -516,8 +515,7 @@ TEST(Non_manifold_vertices, paths_through_pinches_and_zero_length_edges)
     std::vector<Point_3> path;
     ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << "vertex " << std::size_t(v);
     ASSERT_FALSE(path.empty());
-    double length = 0;
-    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    const double length = polyline_length(path);
     EXPECT_NEAR(length, g.distance(v), 1e-14) << "vertex " << std::size_t(v);
     EXPECT_EQ(path.front(), m.point(v));
     EXPECT_EQ(path.back(), points[0]);
@@ -554,8 +552,7 @@ TEST(Zero_area_faces, paths_through_coincident_vertices_found_by_fuzzing)
   for(vertex_descriptor v : vertices(m)) {
     std::vector<Point_3> path;
     ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << "vertex " << std::size_t(v);
-    double length = 0;
-    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    const double length = polyline_length(path);
     EXPECT_NEAR(length, g.distance(v), 1e-12 * g.distance(v)) << "vertex " << std::size_t(v);
   }
 }
@@ -600,8 +597,7 @@ TEST(Non_manifold_vertices, paths_through_a_cluster_whose_distances_tie_to_round
     ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << "vertex " << std::size_t(v);
     if(std::isinf(g.distance(v))) { EXPECT_TRUE(path.empty()); continue; }
     ++reached;
-    double length = 0;
-    for(std::size_t i = 1; i < path.size(); ++i) length += euclid(path[i - 1], path[i]);
+    const double length = polyline_length(path);
     EXPECT_NEAR(length, g.distance(v), 1e-14 * g.distance(v)) << "vertex " << std::size_t(v);
     EXPECT_EQ(path.back(), points[0]);
   }

@@ -377,6 +377,14 @@ template <class PolygonMesh>
 /// crossings, vertices, the source) lie on a common face, so the path is a
 /// polyline on the surface, and its length equals the distance at the
 /// query.  Such a path proves the distance is not too short.
+/// The length of a polyline (a traced shortest path).
+inline double polyline_length(const std::vector<Point_3>& p)
+{
+  double l = 0;
+  for(std::size_t i = 1; i < p.size(); ++i) l += std::sqrt(CGAL::squared_distance(p[i - 1], p[i]));
+  return l;
+}
+
 template <class Geodesic, class Query>
 ::testing::AssertionResult path_is_on_the_surface(const Geodesic& g, const Mesh& m, const Query& query, double tol)
 {
