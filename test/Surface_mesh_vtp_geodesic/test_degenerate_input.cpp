@@ -557,6 +557,54 @@ TEST(Zero_area_faces, paths_through_coincident_vertices_found_by_fuzzing)
   }
 }
 
+// Found by fuzz_read_mesh: flat meshes where a few real triangles hang on
+// lines of zero-area faces, glued at pinch vertices.  A shortest path runs
+// along such a line from a vertex inside an edge to one that is no corner
+// of its face.  The walk back from a vertex searched only the faces it is a
+// corner or a registered edge point of, skipped every window of a
+// zero-area face, and so took a step longer than the distance: a path of 5
+// for a distance of 3, of 2 + 2 sqrt(5) for 2 + sqrt(5).
+TEST(Zero_area_faces, paths_along_lines_of_zero_area_faces_found_by_fuzzing)
+{
+  struct Case
+  {
+    std::vector<Point_3> points;
+    std::vector<std::array<std::size_t, 3> > triangles;
+    std::vector<std::pair<Point_3, double> > distances;   // where the path went wrong
+  };
+  const double sqrt5 = std::sqrt(5.0);
+  const std::vector<Case> cases = {
+    {{Point_3(4, -2, 0), Point_3(6, 0, 0), Point_3(4, 0, 1.401298464324817e-45), Point_3(4, 0, 0), Point_3(2, 0, 0),
+      Point_3(2.0000076293945312, 0, 0), Point_3(4, 3.587324068671532e-43, 0), Point_3(1.0000005960464478, 0, 0),
+      Point_3(5, 0, 0), Point_3(1, 0, 0), Point_3(3, 0, 0), Point_3(3, 4.595362131968232e-40, 0), Point_3(3, 2, 0)},
+     {{{0, 1, 2}}, {{0, 3, 4}}, {{5, 6, 7}}, {{6, 1, 8}}, {{3, 8, 9}}, {{9, 8, 10}}, {{11, 8, 12}}, {{9, 10, 12}}},
+     {{Point_3(3, 0, 0), 3}, {Point_3(3, 2, 0), 5}, {Point_3(5, 0, 0), 3}}},
+    {{Point_3(4, -2, 0), Point_3(6, 0, 0), Point_3(4, 0, 0), Point_3(2, 0, 4), Point_3(1, 0, 0), Point_3(4, 0, 0),
+      Point_3(5, 0, 0), Point_3(3, 2, 0)},
+     {{{0, 1, 2}}, {{0, 2, 3}}, {{3, 2, 4}}, {{2, 1, 6}}, {{2, 6, 4}}, {{4, 6, 5}}, {{5, 6, 7}}, {{4, 5, 7}}},
+     {{Point_3(3, 2, 0), 2 + sqrt5}, {Point_3(5, 0, 0), sqrt5}}}};
+  for(const Case& c : cases) {
+    Mesh m;
+    const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(c.points, c.triangles, m);
+    Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
+    g.add_source(Soup::vd(0));
+    g.propagate();
+    for(const auto& expected : c.distances) {
+      bool found = false;
+      for(vertex_descriptor v : vertices(m))
+        if(m.point(v) == expected.first) { found = true; EXPECT_DOUBLE_EQ(g.distance(v), expected.second) << m.point(v); }
+      EXPECT_TRUE(found) << expected.first;
+    }
+    for(vertex_descriptor v : vertices(m)) {
+      std::vector<Point_3> path;
+      ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << m.point(v);
+      ASSERT_FALSE(path.empty()) << m.point(v);
+      EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-14 * g.distance(v)) << m.point(v);
+      EXPECT_EQ(path.back(), c.points[0]);
+    }
+  }
+}
+
 // Found by fuzz_read_mesh (a binary STL): a cluster of faces 1e-31 across,
 // 1.9e31 from the source, glued to it at pinch vertices.  Every distance in
 // the cluster is the same double, the walk from term to term went round in

@@ -39,9 +39,6 @@ struct Path_event
   std::array<FT, 3> barycentric{{FT(0), FT(0), FT(0)}};   //   barycentric coordinates of the face
 };
 
-// A crossing this close to an end of the edge passes through the vertex.
-inline double relative_vertex_snapping_tolerance() { return 1e-12; }
-
 enum class Walk_outcome { reached, unreachable, dead_end };
 
 // The walk from b in f to a source, each step to the smallest term; the

@@ -44,6 +44,10 @@ namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 namespace internal {
 
+// A crossing of an edge this close to a vertex on it (relative to the edge's
+// length) passes through the vertex.
+inline double relative_vertex_snapping_tolerance() { return 1e-12; }
+
 // The term of the minimum that gives the distance at a point, i.e. where a
 // shortest path to that point comes from.
 template <class FT>
@@ -123,13 +127,16 @@ public:
 
   // The smallest term at b in f, skipping the windows recorded on
   // `excluded_halfedge`.  With `at_vertex`, b is that vertex, a corner of f
-  // or a point inside one of its edges: its own term and the windows on the
-  // halfedges through it are skipped (their paths to it run along the
-  // halfedge or cross it at the vertex itself, and reach it from the face
-  // beyond, which is searched in its turn).  The terms of the vertices in
-  // `skipped` (those a path walked through: a shortest path passes a vertex
-  // once, and two vertices at one point would send the walk back and forth)
-  // are skipped too.
+  // or a point inside one of its edges: its own term is skipped, and so are
+  // the paths through a window on a halfedge through it that cross the
+  // halfedge at the vertex itself (they reach it from the face beyond, which
+  // is searched in its turn).  A path that runs along such a halfedge from a
+  // pseudo-source on its line (next to zero-area faces) crosses it between
+  // the two, and is a term: the face beyond may be a zero-area face the
+  // vertex is no corner of.  The terms of the vertices in `skipped` (those a
+  // path walked through: a shortest path passes a vertex once, and two
+  // vertices at one point would send the walk back and forth) are skipped
+  // too.
   Witness best_in_face(Index f, const Barycentric& b, Index excluded_halfedge = null_index,
                        Index at_vertex = null_index, const std::vector<Index>& skipped = std::vector<Index>()) const
   {
@@ -144,12 +151,14 @@ public:
         const FT step = CGAL::sqrt(x[i] * x[i] + y[i] * y[i]), d = m_result.distance[v] + step;
         if(replaces(d, is_zero_step(step, d), best)) best = vertex_term(d, v, is_zero_step(step, d));
       }
+      if(h == excluded_halfedge) continue;
       const bool through_vertex = at_vertex != null_index &&
         (flat || v == at_vertex || m_mesh.origin[next_halfedge(h)] == at_vertex || b[(i + 2) % 3] == FT(0));
-      if(h == excluded_halfedge || through_vertex) continue;
+      const FT at_the_vertex = FT(relative_vertex_snapping_tolerance()) * m_mesh.length[h];
       m_result.windows.for_each(h, [&](const Recorded_window<FT>& r) {
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
+        if(through_vertex && !(CGAL::abs(c - x[i]) > at_the_vertex)) return;
         if(replaces(d, false, best)) { best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source; }
       });
     }
@@ -174,20 +183,21 @@ public:
   }
 
   // Where the distance of vertex v comes from: the smallest term at v over
-  // its faces and over the faces it lies inside an edge of, v itself and
-  // the vertices of `skipped` excluded.
+  // its faces and over the faces it lies inside an edge of (across its
+  // zero-area faces too), v itself and the vertices of `skipped` excluded.
   Witness best_at_vertex(Index v, Index& face, const std::vector<Index>& skipped = std::vector<Index>()) const
   {
     Witness best;
+    auto search = [&](Index g, const Barycentric& b) {
+      const Witness w = best_in_face(g, b, null_index, v, skipped);
+      if(replaces(w.value, w.zero_step, best)) { best = w; face = g; }
+    };
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index h = m_mesh.corners[c], f = face_of(h);
-      const Witness w = best_in_face(f, corner_barycentric<FT>(h), null_index, v, skipped);
-      if(replaces(w.value, w.zero_step, best)) { best = w; face = f; }
+      if(is_zero_area_face(m_mesh, f)) for_each_face_holding(m_mesh, f, corner_barycentric<FT>(h), search);
+      else search(f, corner_barycentric<FT>(h));
     }
-    m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) {
-      const Witness w = best_in_face(e.face, e.barycentric, null_index, v, skipped);
-      if(replaces(w.value, w.zero_step, best)) { best = w; face = e.face; }
-    });
+    m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) { search(e.face, e.barycentric); });
     return best;
   }
 
