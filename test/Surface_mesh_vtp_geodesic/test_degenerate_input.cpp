@@ -652,6 +652,49 @@ TEST(Non_manifold_vertices, paths_through_a_cluster_whose_distances_tie_to_round
   EXPECT_GT(reached, 10u);
 }
 
+// Found by fuzz_read_mesh (a binary PLY): needles 1e-153 across at the tip
+// and 56 long, from a cluster of vertices near the origin to an ordinary
+// patch.  In the frame of a needle's long edge, the tip edge's direction was
+// (L - cx) / |CB|, every digit lost: windows crossed into the cluster with
+// their source at the origin of the frame, and the cluster came out at
+// 21.76, less than its straight-line distance 56.51.  The direction is now
+// read off the angle at the tip's vertex, and a face's area comes from its
+// best-conditioned corner.  The reference values are those of the same
+// propagation with MPFR (and long double).
+TEST(Needle_faces, needle_tips_far_smaller_than_the_mesh_found_by_fuzzing)
+{
+  const std::vector<Point_3> points = {
+    Point_3(43.157371847310003, 34.840242382939998, 10.838595243509999),
+    Point_3(42.985400000010003, 34.827499999659999, 10.832000731999999),
+    Point_3(42.929000000000002, 34.758399999700003, 10.847301483000001),
+    Point_3(42.885499999970001, 34.704300000330001, 10.852298737),
+    Point_3(43.041291028259998, 34.785024470890001, 10.83723942966),
+    Point_3(42.862000000019997, 34.640700000339997, 10.860298157000001),
+    Point_3(42.97115235895, 34.715108818639997, 2.3831541615488492e-38),
+    Point_3(1.3556483452057791e-153, 1.3110016769084073e-259, 1.3454695155754686e-153),
+    Point_3(1.2027132527684333e-153, 1.3110016768516208e-259, 1.4200529228874709e-153),
+    Point_3(1.2027155288733933e-153, 1.2027155289081237e-153, 1.4264657508614954e-153),
+    Point_3(1.3518823435668587e-153, 1.351882343601589e-153, 1.5010491581908639e-153),
+    Point_3(1.5756325655202312e-153, 1.5010491582429598e-153, 10.817924803952431)};
+  const std::vector<std::array<std::size_t, 3> > triangles = {
+    {{4, 1, 6}}, {{6, 2, 3}}, {{5, 8, 6}}, {{10, 4, 6}}, {{11, 10, 7}}, {{10, 0, 4}},
+    {{6, 8, 7}}, {{10, 6, 7}}, {{10, 11, 9}}, {{3, 5, 6}}, {{2, 6, 1}}, {{9, 0, 10}}};
+  Mesh m;
+  const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
+  Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
+  g.add_source(Soup::vd(0));
+  g.propagate();
+  for(vertex_descriptor v : vertices(m)) {
+    const double d = g.distance(v);
+    EXPECT_GE(d, euclid(points[0], m.point(v)) * (1 - 1e-15)) << m.point(v);
+    if(m.point(v).z() < 1 && m.point(v).x() < 1) EXPECT_NEAR(d, 56.514390918788393, 1e-13 * d) << m.point(v);   // the cluster
+    if(m.point(v) == points[11]) EXPECT_NEAR(d, 67.33231572274083, 1e-13 * d);
+    std::vector<Point_3> path;
+    ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << m.point(v);
+    EXPECT_NEAR(polyline_length(path), d, 1e-13 * d) << m.point(v);
+  }
+}
+
 // A needle cone: six faces round an apex far above a small rim, an angle
 // sum of 3.2e-5 rad.  Rays that went once round the apex crossed one of its
 // edges twice and carry no shortest path; before that rule, about 36 /

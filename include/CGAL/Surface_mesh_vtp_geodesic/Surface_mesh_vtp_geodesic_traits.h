@@ -57,21 +57,52 @@ public:
     // two huge coordinates may overflow, their scaled copies do not.
     const typename K::Vector_3 pa = scaled(vector(ORIGIN, a), scale), pb = scaled(vector(ORIGIN, b), scale),
                                pc = scaled(vector(ORIGIN, c), scale);
-    const typename K::Vector_3 ab = difference(pb, pa), ac = difference(pc, pa);
+    // The triangle's own size, as a power of two, scales its edge vectors to
+    // unit size, exactly: the squares and cross products of a triangle far
+    // smaller than the mesh would otherwise lose digits to underflow.
+    const FT size = largest_power_of_two_below(extent(difference(pb, pa), difference(pc, pa)));
+    const typename K::Vector_3 ab = scaled(difference(pb, pa), FT(1) / size), ac = scaled(difference(pc, pa), FT(1) / size),
+                               bc = scaled(difference(pc, pb), FT(1) / size);
     result_type l;
     l.length = CGAL::sqrt(squared_length(ab));
     if(l.length > FT(0)) {
       l.apex_x = dot(ab, ac) / l.length;
-      l.apex_y = CGAL::sqrt(squared_length(cross(ab, ac))) / l.length;
+      // Twice the area, from the corner opposite the longest edge: the error
+      // of a cross product is that of the product of its edges' lengths, the
+      // smallest there.  From the tip of a needle, the area is lost.
+      const FT sab = squared_length(ab), sbc = squared_length(bc), sca = squared_length(ac);
+      const typename K::Vector_3 n = sab >= sbc && sab >= sca ? cross(ac, bc) : sbc >= sca ? cross(ab, ac) : cross(ab, bc);
+      l.apex_y = CGAL::sqrt(squared_length(n)) / l.length;
     } else {
       // A zero-length edge: nothing crosses it; keep C at its distance from A.
       l.apex_x = FT(0);
       l.apex_y = CGAL::sqrt(squared_length(ac));
     }
+    l.length *= size;
+    l.apex_x *= size;
+    l.apex_y *= size;
     return l;
   }
 
 private:
+  static double extent(const typename K::Vector_3& ab, const typename K::Vector_3& ac)
+  {
+    double m = 0;
+    for(int i = 0; i < 3; ++i)
+      m = (std::max)(m, (std::max)(std::abs(CGAL::to_double(ab[i])), std::abs(CGAL::to_double(ac[i]))));
+    return m;
+  }
+
+  // 2^e <= m < 2^(e+1), e clamped so that 2^e and 2^-e are normal doubles;
+  // 1 for 0 (three corners at one point).
+  static FT largest_power_of_two_below(double m)
+  {
+    if(!(m > 0) || !std::isfinite(m)) return FT(1);
+    int e;
+    std::frexp(m, &e);   // m in [2^(e-1), 2^e)
+    return FT(std::ldexp(1., (std::min)((std::max)(e - 1, -1000), 1000)));
+  }
+
   K m_kernel;
 };
 

@@ -642,7 +642,11 @@ private:
     } else {
       o.length = m_mesh.length[hn];
       o.ox = cx; o.oy = cy;
-      o.ux = (L - cx) / o.length; o.uy = -cy / o.length;
+      // The direction from C to B is (cos, -sin) of the angle at B, read
+      // off the layout of the halfedge from B: (L - cx) / |CB| would lose
+      // every digit when CB is far shorter than L (a needle's tip).  Nothing
+      // crosses an input edge of length 0.
+      o.ux = L > FT(0) ? m_mesh.apex_x[hn] / L : FT(1); o.uy = L > FT(0) ? -m_mesh.apex_y[hn] / L : FT(0);
       o.key_offset = m_mesh.length[hp];
       o.start_vertex = vc; o.end_vertex = vb;
       o.d_start = D[vc]; o.d_end = D[vb]; o.d_far = D[va];
