@@ -20,10 +20,9 @@ fi
 cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER="$cxx" >/dev/null
 cmake --build build-fuzz -j2
 for target in fuzz_read_mesh fuzz_random_mesh; do
-  # The first 40,977 inputs of seed 1 reach an open finding (a path longer than
-  # its distance on a flat mesh with zero-area faces and pinches, fuzz/README.md):
-  # CI stops before it until it is fixed.
-  runs=40000
+  # From the committed corpus, the first 80,000 inputs of seed 1 are green (the
+  # open findings of fuzz/README.md lie beyond).
+  runs=80000
   if [ "$target" = fuzz_random_mesh ]; then runs=2000; fi   # each input runs SMSP too
   corpus="$(mktemp -d)"
   trap 'rm -rf "$corpus"' EXIT
