@@ -1,8 +1,9 @@
 // libFuzzer target: arbitrary bytes through the tool's mesh reading, in each
-// of its formats.  A refusal must be a std::invalid_argument with a one-line
-// message; a mesh that is read must be a valid Surface_mesh holding the
-// file's faces, and a propagation from vertex 0 with recorded windows must
-// give 0 there and a shortest path whose length is the distance.
+// of its formats.  A refusal (by the reader or the library) must be a
+// std::invalid_argument with a one-line message; a mesh that is read must be
+// a valid Surface_mesh holding the file's faces, and a propagation from
+// vertex 0 with recorded windows must give 0 there and a shortest path whose
+// length is the distance.
 
 #include "read_triangle_mesh.h"
 
@@ -27,6 +28,12 @@ typedef Smvg_example::Kernel::Point_3 Point_3;
 {
   std::fprintf(stderr, "fuzz_read_mesh: %s\n", what);
   std::abort();
+}
+
+void check_refusal(const std::invalid_argument& e)
+{
+  const std::string_view message(e.what());
+  if(message.empty() || message.find('\n') != std::string_view::npos) failure("a refusal is not one line");
 }
 
 void check_mesh(const Smvg_example::Triangle_mesh_file& file)
@@ -91,12 +98,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       Smvg_example::read_triangle_mesh(bytes, format, file);
     } catch(const std::invalid_argument& e) {
-      const std::string_view message(e.what());
-      if(message.empty() || message.find('\n') != std::string_view::npos) failure("a refusal is not one line");
+      check_refusal(e);
       continue;
     }
     check_mesh(file);
-    propagate(file);
+    try {
+      propagate(file);
+    } catch(const std::invalid_argument& e) {   // a mesh the library refuses (edges too short to square)
+      check_refusal(e);
+    }
   }
   return 0;
 }

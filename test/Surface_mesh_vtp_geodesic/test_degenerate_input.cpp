@@ -652,15 +652,16 @@ TEST(Non_manifold_vertices, paths_through_a_cluster_whose_distances_tie_to_round
   EXPECT_GT(reached, 10u);
 }
 
-// Found by fuzz_read_mesh (a binary PLY): needles 1e-153 across at the tip
-// and 56 long, from a cluster of vertices near the origin to an ordinary
-// patch.  In the frame of a needle's long edge, the tip edge's direction was
-// (L - cx) / |CB|, every digit lost: windows crossed into the cluster with
-// their source at the origin of the frame, and the cluster came out at
-// 21.76, less than its straight-line distance 56.51.  The direction is now
-// read off the angle at the tip's vertex, and a face's area comes from its
-// best-conditioned corner.  The reference values are those of the same
-// propagation with MPFR (and long double).
+// Found by fuzz_read_mesh (a binary PLY, its tip edges here 1e-100 long
+// instead of 1e-153, which is now refused: see Scale.*): needles 56 long,
+// from a cluster of vertices near the origin to an ordinary patch.  In the
+// frame of a needle's long edge, the tip edge's direction was (L - cx) /
+// |CB|, every digit lost: windows crossed into the cluster with their source
+// at the origin of the frame, and the cluster came out at 21.76, less than
+// its straight-line distance 56.51.  The direction is now read off the angle
+// at the tip's vertex, and a face's area comes from its best-conditioned
+// corner.  The reference values are those of the same propagation with MPFR
+// (and long double).
 TEST(Needle_faces, needle_tips_far_smaller_than_the_mesh_found_by_fuzzing)
 {
   const std::vector<Point_3> points = {
@@ -671,11 +672,11 @@ TEST(Needle_faces, needle_tips_far_smaller_than_the_mesh_found_by_fuzzing)
     Point_3(43.041291028259998, 34.785024470890001, 10.83723942966),
     Point_3(42.862000000019997, 34.640700000339997, 10.860298157000001),
     Point_3(42.97115235895, 34.715108818639997, 2.3831541615488492e-38),
-    Point_3(1.3556483452057791e-153, 1.3110016769084073e-259, 1.3454695155754686e-153),
-    Point_3(1.2027132527684333e-153, 1.3110016768516208e-259, 1.4200529228874709e-153),
-    Point_3(1.2027155288733933e-153, 1.2027155289081237e-153, 1.4264657508614954e-153),
-    Point_3(1.3518823435668587e-153, 1.351882343601589e-153, 1.5010491581908639e-153),
-    Point_3(1.5756325655202312e-153, 1.5010491582429598e-153, 10.817924803952431)};
+    Point_3(1.355648345205779e-100, 1.3110016769084072e-206, 1.3454695155754685e-100),
+    Point_3(1.2027132527684333e-100, 1.3110016768516208e-206, 1.420052922887471e-100),
+    Point_3(1.2027155288733934e-100, 1.2027155289081236e-100, 1.4264657508614955e-100),
+    Point_3(1.3518823435668588e-100, 1.351882343601589e-100, 1.5010491581908637e-100),
+    Point_3(1.5756325655202312e-100, 1.5010491582429598e-100, 10.817924803952431)};
   const std::vector<std::array<std::size_t, 3> > triangles = {
     {{4, 1, 6}}, {{6, 2, 3}}, {{5, 8, 6}}, {{10, 4, 6}}, {{11, 10, 7}}, {{10, 0, 4}},
     {{6, 8, 7}}, {{10, 6, 7}}, {{10, 11, 9}}, {{3, 5, 6}}, {{2, 6, 1}}, {{9, 0, 10}}};
@@ -684,15 +685,17 @@ TEST(Needle_faces, needle_tips_far_smaller_than_the_mesh_found_by_fuzzing)
   Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
   g.add_source(Soup::vd(0));
   g.propagate();
+  std::size_t cluster = 0;
   for(vertex_descriptor v : vertices(m)) {
     const double d = g.distance(v);
     EXPECT_GE(d, euclid(points[0], m.point(v)) * (1 - 1e-15)) << m.point(v);
-    if(m.point(v).z() < 1 && m.point(v).x() < 1) EXPECT_NEAR(d, 56.514390918788393, 1e-13 * d) << m.point(v);   // the cluster
+    if(m.point(v).z() < 1 && m.point(v).x() < 1) { ++cluster; EXPECT_NEAR(d, 56.514390918788393, 1e-13 * d) << m.point(v); }
     if(m.point(v) == points[11]) EXPECT_NEAR(d, 67.33231572274083, 1e-13 * d);
     std::vector<Point_3> path;
     ASSERT_NO_THROW(g.shortest_path_points_to_source_points(v, std::back_inserter(path))) << m.point(v);
     EXPECT_NEAR(polyline_length(path), d, 1e-13 * d) << m.point(v);
   }
+  EXPECT_EQ(cluster, 4u);
 }
 
 // A needle cone: six faces round an apex far above a small rim, an angle
@@ -755,6 +758,28 @@ TEST(Scale, any_scale_gives_the_scaled_distances)
     EXPECT_NEAR(s.path_length, unit.path_length, 1e-14) << f;
     EXPECT_NEAR(s.bounded_max / f, unit.bounded_max, 1e-14) << f;
   }
+}
+
+// Lengths and distances are squared: after the scaling to unit size, an
+// edge shorter than 2^-511 of the mesh has no normal square.  Found by
+// fuzz_read_mesh: one vertex at 1.3e241 beside faces 2 across gave them
+// distance 0 (for 2.8); needles with tips 1e-153 of their length.
+TEST(Scale, edges_too_short_to_square_are_refused)
+{
+  Soup s = flat_square(2);
+  const std::size_t far = s.add_point(Point_3(0, -1.3e241, 0));
+  s.triangles.push_back({{0, far, 1}});
+  EXPECT_THROW(Geodesic g(s.mesh()), std::invalid_argument);
+  s.points[far] = Point_3(0, -std::ldexp(1., 500), 0);   // 2^-500: accepted, and every distance is Euclidean
+  const Mesh m = s.mesh();
+  Geodesic g(m);
+  g.add_source(Soup::vd(4));
+  g.propagate();
+  for(std::size_t i = 0; i < 9; ++i) EXPECT_DOUBLE_EQ(g.distance(Soup::vd(i)), euclid(s.points[4], s.points[i])) << i;
+  Soup needles;
+  needles.points = {Point_3(0, 0, 0), Point_3(1e-154, 0, 0), Point_3(0, 1e-154, 0), Point_3(56, 56, 0)};
+  needles.triangles = {{{0, 1, 2}}, {{1, 3, 2}}};
+  EXPECT_THROW(Geodesic g(needles.mesh()), std::invalid_argument);
 }
 
 TEST(Scale, non_finite_coordinates_are_refused)

@@ -13,6 +13,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Descriptor_indices.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -164,6 +166,7 @@ struct Compact_triangle_mesh
       }
     }
 
+    refuse_edges_too_short_to_square();
     build_vertex_corners();
     classify_vertices(traits);
     find_vertices_on_edges();
@@ -222,6 +225,23 @@ private:
       given[new_halfedge(h)] = opposite_halfedge[h] == null_index ? null_index : new_halfedge(opposite_halfedge[h]);
     opposite_halfedge.swap(given);
     return numbering;
+  }
+
+  // The propagation squares lengths and distances.  The mesh being scaled to
+  // about 1 across, an edge shorter than the shortest length with a normal
+  // square (2^-511 of the mesh for double) would have its square, and the
+  // distances near it, lost to underflow: refused (length 0 is fine).
+  void refuse_edges_too_short_to_square() const
+  {
+    const double shortest = shortest_length_with_a_normal_square<FT>();
+    for(const FT& l : length)
+      if(l > FT(0) && CGAL::to_double(l) < shortest) {
+        char message[200];
+        std::snprintf(message, sizeof message,
+                      "Surface_mesh_vtp_geodesic: an edge is about %.3g of the mesh's size, less than the %.3g "
+                      "whose square the number type holds (zero-length edges are accepted)", CGAL::to_double(l), shortest);
+        throw std::invalid_argument(message);
+      }
   }
 
   // The power of two of `length_scale`, from the coordinates of the faces'

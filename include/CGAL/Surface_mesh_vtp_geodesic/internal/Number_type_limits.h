@@ -14,6 +14,7 @@
 #include <CGAL/number_utils.h>
 
 #include <cfloat>
+#include <cmath>
 #include <limits>
 
 namespace CGAL {
@@ -47,6 +48,16 @@ double relative_precision()
   FT epsilon(1);
   while(one + epsilon / FT(2) != one && epsilon > FT(0)) epsilon /= FT(2);
   return CGAL::to_double(epsilon) / DBL_EPSILON;
+}
+
+// The shortest length whose square is a normal number of FT, as a double (0
+// for a type whose exponent range is wider than double's: it squares any
+// length of double coordinates).
+template <class FT>
+double shortest_length_with_a_normal_square()
+{
+  if(!std::numeric_limits<FT>::is_specialized) return 0;
+  return std::ldexp(1., (std::numeric_limits<FT>::min_exponent - 1) / 2);   // min normal = 2^(min_exponent - 1)
 }
 
 } // namespace internal
