@@ -40,6 +40,7 @@ if(TARGET vtp_geodesic_distances)
 endif()
 smvg_add_gtest(test_graph_models unit)
 smvg_add_gtest(test_approximation unit)
+smvg_add_gtest(test_point_to_point unit)
 if(TARGET vtp_migrating_from_smsp)
   # It runs the example rewritten from SMSP's and compares its files with SMSP.
   set(migrating_work_dir ${CMAKE_CURRENT_BINARY_DIR}/migrating_from_smsp)
@@ -114,7 +115,7 @@ endif()
 # arguments one after the other, the dependencies of one target in parallel.
 add_custom_target(smvg_sanitized_programs)
 add_dependencies(smvg_sanitized_programs test_against_smsp test_analytic_metamorphic test_surface_queries test_rule_sets
-  test_pruning_cases test_kernels test_input_handling test_degenerate_input test_graph_models test_batch test_approximation)
+  test_pruning_cases test_kernels test_input_handling test_degenerate_input test_graph_models test_batch test_approximation test_point_to_point)
 if(TARGET vtp_geodesic_distances)
   add_dependencies(smvg_sanitized_programs vtp_geodesic_distances compare_distances)
 endif()

@@ -39,21 +39,6 @@ double length(const std::vector<Point_3>& polyline)
   return l;
 }
 
-// `count` points of random faces at random barycentric coordinates (fixed seed).
-std::vector<Location> random_locations(const Mesh& m, std::size_t count, unsigned seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<std::size_t> face(0, num_faces(m) - 1);
-  std::uniform_real_distribution<double> unit(0, 1);
-  std::vector<Location> out;
-  while(out.size() < count) {
-    double u = unit(rng), v = unit(rng);
-    if(u > v) std::swap(u, v);
-    out.push_back(Location(face_descriptor(static_cast<Mesh::size_type>(face(rng))), {{u, v - u, 1 - v}}));
-  }
-  return out;
-}
-
 std::shared_ptr<const Mesh> elephant()
 {
   std::shared_ptr<const Mesh> m = cached_cgal_mesh("elephant.off");

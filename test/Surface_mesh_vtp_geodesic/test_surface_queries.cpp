@@ -30,21 +30,6 @@ typedef Mesh::Halfedge_index halfedge_descriptor;
 typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
 typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
 
-// `count` points of random faces at random barycentric coordinates (fixed seed).
-std::vector<Location> random_locations(const Mesh& m, std::size_t count, unsigned seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<std::size_t> face(0, num_faces(m) - 1);
-  std::uniform_real_distribution<double> unit(0, 1);
-  std::vector<Location> out;
-  while(out.size() < count) {
-    double u = unit(rng), v = unit(rng);
-    if(u > v) std::swap(u, v);
-    out.push_back(Location(face_descriptor(static_cast<Mesh::size_type>(face(rng))), {{u, v - u, 1 - v}}));
-  }
-  return out;
-}
-
 // The location of the point at parameter t on halfedge h (with a face).
 Location on_halfedge(const Mesh& m, halfedge_descriptor h, double t)
 {
@@ -78,13 +63,6 @@ double length(const std::vector<Point_3>& polyline)
   double l = 0;
   for(std::size_t i = 1; i < polyline.size(); ++i) l += std::sqrt(CGAL::squared_distance(polyline[i - 1], polyline[i]));
   return l;
-}
-
-std::vector<double> vertex_distances(const Geodesic& g, const Mesh& m)
-{
-  std::vector<double> d;
-  for(vertex_descriptor v : vertices(m)) d.push_back(g.distance(v));
-  return d;
 }
 
 ::testing::AssertionResult values_match(const std::vector<double>& d, const std::vector<double>& ref, double tolerance)

@@ -7,6 +7,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <algorithm>
 #include <cstddef>
 
 namespace CGAL {
@@ -43,6 +44,9 @@ struct Statistics
   std::size_t pruned_repeated_crossing = 0;
   /// windows entirely beyond `maximum_distance`
   std::size_t pruned_beyond_maximum_distance = 0;
+  /// windows that no shortest path between the two points of `shortest_distance_between()` can
+  /// cross (Surazhsky et al. 2005, inequality 5.1); 0 in every other call
+  std::size_t pruned_off_goal = 0;
   /// windows too thin to carry a path (see the traits' tolerances)
   std::size_t dropped_degenerate = 0;
   /// merges of two adjacent windows into one (approximation mode only)
@@ -66,6 +70,33 @@ struct Statistics
   double propagation_time_s = 0;
 };
 
+namespace internal {
+
+// Adds the counters of s to total (the clocks are the caller's).
+inline void add_statistics(Statistics& total, const Statistics& s)
+{
+  total.windows_propagated += s.windows_propagated;
+  total.secondary_propagations += s.secondary_propagations;
+  total.windows_from_pseudo_sources += s.windows_from_pseudo_sources;
+  total.pruned_rule_1 += s.pruned_rule_1;
+  total.pruned_rule_2 += s.pruned_rule_2;
+  total.pruned_rule_3 += s.pruned_rule_3;
+  total.pruned_one_angle_one_split += s.pruned_one_angle_one_split;
+  total.pruned_edge_trimming += s.pruned_edge_trimming;
+  total.pruned_vertex_check += s.pruned_vertex_check;
+  total.pruned_repeated_crossing += s.pruned_repeated_crossing;
+  total.merged_windows += s.merged_windows;
+  total.pruned_beyond_maximum_distance += s.pruned_beyond_maximum_distance;
+  total.pruned_off_goal += s.pruned_off_goal;
+  total.dropped_degenerate += s.dropped_degenerate;
+  total.recorded_windows += s.recorded_windows;
+  total.peak_live_windows = (std::max)(total.peak_live_windows, s.peak_live_windows);
+  total.vertices_popped += s.vertices_popped;
+  total.pseudo_source_emissions += s.pseudo_source_emissions;
+  total.unreachable_vertices += s.unreachable_vertices;
+}
+
+} // namespace internal
 } // namespace Surface_mesh_vtp_geodesics_3
 } // namespace CGAL
 

@@ -8,6 +8,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/Distance_matrix.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/Point_to_point_result.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/Surface_mesh_vtp_geodesic_traits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/parameters.h>
@@ -17,6 +18,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Isoline_extraction.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Parallel_fields.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_to_point_search.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Shortest_path_backtracing.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
@@ -123,6 +125,8 @@ public:
   typedef Surface_mesh_vtp_geodesics_3::Statistics Statistics;
   /// What `distance_matrix()` returns.
   typedef Surface_mesh_vtp_geodesics_3::Distance_matrix<FT> Distance_matrix;
+  /// What `shortest_distance_between()` and `shortest_path_between()` return.
+  typedef Surface_mesh_vtp_geodesics_3::Point_to_point_result<FT> Point_to_point_result;
 
   /// A source as it is used: a location given on a vertex or an edge up to
   /// rounding is that vertex or a point of that edge.
@@ -334,19 +338,13 @@ public:
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {
     namespace vtp_np = Surface_mesh_vtp_geodesics_3::internal_np;
-    const double epsilon = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::approximation), 0.);
-    const double share = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::approximation_local_share), 0.1);
-    if(!(epsilon >= 0.) || !(epsilon < std::numeric_limits<double>::infinity()))
-      throw std::invalid_argument("Surface_mesh_vtp_geodesic: approximation(epsilon_rel) needs a finite epsilon_rel >= 0");
-    if(!(share > 0.) || !(share <= 1.))
-      throw std::invalid_argument("Surface_mesh_vtp_geodesic: approximation_local_share(s) needs 0 < s <= 1");
+    const auto approximation = merging_tolerance(np, 0.);
     m_request.maximum_distance = internal_length(parameters::choose_parameter(
       parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()));
     m_request.record_windows = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::record_windows), true);
     m_request.stop_vertices.clear();
     add_stop_vertices(parameters::get_parameter(np, vtp_np::stop_vertices));
-    m_request.approximation.epsilon = FT(epsilon);
-    m_request.approximation.local_share = FT(share);
+    m_request.approximation = approximation;
 
     const auto start = std::chrono::steady_clock::now();
     m_statistics = Statistics();
@@ -466,7 +464,7 @@ public:
         Statistics s;
         w.propagation.run(w.request, w.result, s);
         s.unreachable_vertices = unreachable_vertices(w.result);
-        add_statistics(w.statistics, s);
+        Surface_mesh_vtp_geodesics_3::internal::add_statistics(w.statistics, s);
         FT* row = m.distances.data() + k * m.columns;
         for(std::size_t j = 0; j < m.columns; ++j) row[j] = user_length(w.result.distance[columns[j]]);
         if(!labels) return;
@@ -477,10 +475,67 @@ public:
         }
       },
       progress,
-      [&](const Worker& w) { add_statistics(m.statistics, w.statistics); });
+      [&](const Worker& w) { Surface_mesh_vtp_geodesics_3::internal::add_statistics(m.statistics, w.statistics); });
     m.statistics.preprocessing_time_s = m_preprocessing_time_s;
     m.statistics.propagation_time_s = seconds_since(start);
     return m;
+  }
+  /// @}
+
+  /// \name Between Two Points
+  /// @{
+
+  /// The exact geodesic distance between `p` and `q`, each a `vertex_descriptor` or a
+  /// `Face_location`, by the point-to-point search of Surazhsky et al. 2005, Section 5
+  /// (see the manual, "Between Two Points"): a shortest path along edges bounds the
+  /// distance from above; an approximate search from `q`, pruned by the straight-line
+  /// distance to `p`, bounds the distance from every point to `q` from below and, by the
+  /// path traced back in it, the distance from above again; then the exact search from `p`
+  /// propagates only the windows with a point `x` where the distance from `p` plus the lower
+  /// bound to `q` is within the upper bound, the "thin" region around the shortest path.
+  /// The distance is the one `propagate()` from `p` gives at `q`, bit for bit as long as the
+  /// shortest paths and their windows are the same; far fewer windows are propagated than by
+  /// `propagate()` with `stop_vertices`.
+  ///
+  /// The object's own sources and distances are neither used nor changed: the call is
+  /// `const`, and may run while other threads query the object.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{approximation}
+  ///     \cgalParamDescription{the `epsilon_rel` of the approximate search from `q`: larger makes it
+  ///                           cheaper and the exact search wider; `0` makes it an exact search}
+  ///     \cgalParamType{`double`, finite and `>= 0`}
+  ///     \cgalParamDefault{`1e-3`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \returns the distance (`+infinity` if no path joins `p` and `q`), the bounds and the
+  ///          counters of both searches
+  /// \throws std::invalid_argument for a vertex or location `add_source()` would refuse, or a
+  ///         negative or infinite `epsilon_rel`
+  template <class PointP, class PointQ, class CGAL_NP_TEMPLATE_PARAMETERS>
+  Point_to_point_result shortest_distance_between(const PointP& p, const PointQ& q,
+                                                  const CGAL_NP_CLASS& np = parameters::default_values()) const
+  {
+    return point_to_point(surface_point(p), surface_point(q), np, nullptr);
+  }
+
+  /// As `shortest_distance_between()`, and writes the points of the shortest path from `p`
+  /// to `q` to `out`: the point of `p` first, then one point per edge it crosses or vertex it
+  /// passes, the point of `q` last (nothing if no path joins them).  Its length is the distance.
+  template <class PointP, class PointQ, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
+  Point_to_point_result shortest_path_between(const PointP& p, const PointQ& q, OutputIterator out,
+                                              const CGAL_NP_CLASS& np = parameters::default_values()) const
+  {
+    const Point_source s = surface_point(p), t = surface_point(q);
+    std::vector<Path_event> path;   // from q back to p, which is its last event
+    const Point_to_point_result r = point_to_point(s, t, np, &path);
+    if(!(r.distance < Surface_mesh_vtp_geodesics_3::internal::infinity<FT>())) return r;
+    *out++ = point_of(p);
+    Point_visitor<OutputIterator&> visitor{*this, out};
+    for(std::size_t i = path.size(); i-- > 1;) report(path[i - 1], visitor);
+    if(!(s == t)) *out++ = point_of(q);
+    return r;
   }
   /// @}
 
@@ -1084,6 +1139,64 @@ private:
     for(const auto& s : range) collect_sources(s, field);
   }
 
+  Point_source surface_point(vertex_descriptor v) const
+  {
+    Point_source s;
+    s.vertex = index(v);
+    return s;
+  }
+  Point_source surface_point(const Face_location& location) const { return point_source(location); }
+  Point_3 point_of(vertex_descriptor v) const { return point(v); }
+  Point_3 point_of(const Face_location& location) const { return point(location); }
+
+  // The point of internal vertex v, in the internal mesh's units.
+  std::array<FT, 3> internal_point(internal_index v) const
+  {
+    if(m_vertices[v] == Graph_traits::null_vertex()) return {{FT(0), FT(0), FT(0)}};   // an unused number
+    const Traits_point_3 p = traits_point(m_vertices[v]);
+    return {{FT(p.x()) * m_mesh.length_scale, FT(p.y()) * m_mesh.length_scale, FT(p.z()) * m_mesh.length_scale}};
+  }
+
+  // The point-to-point search from s to t; the path from t back to s goes to `path` if given.
+  template <class NamedParameters>
+  Point_to_point_result point_to_point(const Point_source& s, const Point_source& t, const NamedParameters& np,
+                                       std::vector<Path_event>* path) const
+  {
+    const auto approximation = merging_tolerance(np, 1e-3);
+    auto point = [this](internal_index v) { return internal_point(v); };
+    Surface_mesh_vtp_geodesics_3::internal::Point_to_point_search<FT, Geom_traits, decltype(point)> search(m_mesh, m_traits, point);
+    Surface_mesh_vtp_geodesics_3::internal::Point_to_point_outcome<FT> o;
+    search.run(s, t, approximation, path != nullptr, o);
+    Point_to_point_result r;
+    r.distance = user_length(o.distance);
+    r.edge_path_bound = user_length(o.edge_path_bound);
+    r.traced_bound = user_length(o.traced_bound);
+    r.approximate_search = o.approximate_search;
+    r.exact_search = o.exact_search;
+    r.exact_search_runs = o.exact_search_runs;
+    r.approximate_search.preprocessing_time_s = r.exact_search.preprocessing_time_s = m_preprocessing_time_s;
+    if(path) path->swap(o.path);
+    return r;
+  }
+
+  // The approximation's tolerance of the named parameters, checked.
+  template <class NamedParameters>
+  static Surface_mesh_vtp_geodesics_3::internal::Merging_tolerance<FT> merging_tolerance(const NamedParameters& np,
+                                                                                          double default_epsilon)
+  {
+    namespace vtp_np = Surface_mesh_vtp_geodesics_3::internal_np;
+    const double epsilon = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::approximation), default_epsilon);
+    const double share = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::approximation_local_share), 0.1);
+    if(!(epsilon >= 0.) || !(epsilon < std::numeric_limits<double>::infinity()))
+      throw std::invalid_argument("Surface_mesh_vtp_geodesic: approximation(epsilon_rel) needs a finite epsilon_rel >= 0");
+    if(!(share > 0.) || !(share <= 1.))
+      throw std::invalid_argument("Surface_mesh_vtp_geodesic: approximation_local_share(s) needs 0 < s <= 1");
+    Surface_mesh_vtp_geodesics_3::internal::Merging_tolerance<FT> t;
+    t.epsilon = FT(epsilon);
+    t.local_share = FT(share);
+    return t;
+  }
+
   static bool has_parameter(CGAL::internal_np::Param_not_found) { return false; }
   template <class T>
   static bool has_parameter(const T&) { return true; }
@@ -1106,28 +1219,6 @@ private:
          !(result.distance[i] < Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()))
         ++n;
     return n;
-  }
-
-  static void add_statistics(Statistics& total, const Statistics& s)
-  {
-    total.windows_propagated += s.windows_propagated;
-    total.secondary_propagations += s.secondary_propagations;
-    total.windows_from_pseudo_sources += s.windows_from_pseudo_sources;
-    total.pruned_rule_1 += s.pruned_rule_1;
-    total.pruned_rule_2 += s.pruned_rule_2;
-    total.pruned_rule_3 += s.pruned_rule_3;
-    total.pruned_one_angle_one_split += s.pruned_one_angle_one_split;
-    total.pruned_edge_trimming += s.pruned_edge_trimming;
-    total.pruned_vertex_check += s.pruned_vertex_check;
-    total.pruned_repeated_crossing += s.pruned_repeated_crossing;
-    total.merged_windows += s.merged_windows;
-    total.pruned_beyond_maximum_distance += s.pruned_beyond_maximum_distance;
-    total.dropped_degenerate += s.dropped_degenerate;
-    total.recorded_windows += s.recorded_windows;
-    total.peak_live_windows = (std::max)(total.peak_live_windows, s.peak_live_windows);
-    total.vertices_popped += s.vertices_popped;
-    total.pseudo_source_emissions += s.pseudo_source_emissions;
-    total.unreachable_vertices += s.unreachable_vertices;
   }
 
   void add_stop_vertices(CGAL::internal_np::Param_not_found) {}

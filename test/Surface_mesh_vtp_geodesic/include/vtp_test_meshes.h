@@ -372,11 +372,6 @@ template <class PolygonMesh>
   return ::testing::AssertionFailure() << failures << " invariant violations:" << err.str();
 }
 
-/// Checks the shortest path from `query` (a vertex or a face location) as the
-/// visitor reports it: every two consecutive events (the query, edge
-/// crossings, vertices, the source) lie on a common face, so the path is a
-/// polyline on the surface, and its length equals the distance at the
-/// query.  Such a path proves the distance is not too short.
 /// The length of a polyline (a traced shortest path).
 inline double polyline_length(const std::vector<Point_3>& p)
 {
@@ -385,6 +380,35 @@ inline double polyline_length(const std::vector<Point_3>& p)
   return l;
 }
 
+/// The distance of every vertex, in the order of `vertices(m)`.
+template <class Geodesic>
+std::vector<double> vertex_distances(const Geodesic& g, const Mesh& m)
+{
+  std::vector<double> d;
+  for(vertex_descriptor v : vertices(m)) d.push_back(CGAL::to_double(g.distance(v)));
+  return d;
+}
+
+/// `count` points of random faces at random barycentric coordinates (fixed seed).
+inline std::vector<Location> random_locations(const Mesh& m, std::size_t count, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> face(0, num_faces(m) - 1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Location> out;
+  while(out.size() < count) {
+    double u = unit(rng), v = unit(rng);
+    if(u > v) std::swap(u, v);
+    out.push_back(Location(Mesh::Face_index(static_cast<Mesh::size_type>(face(rng))), {{u, v - u, 1 - v}}));
+  }
+  return out;
+}
+
+/// Checks the shortest path from `query` (a vertex or a face location) as the
+/// visitor reports it: every two consecutive events (the query, edge
+/// crossings, vertices, the source) lie on a common face, so the path is a
+/// polyline on the surface, and its length equals the distance at the
+/// query.  Such a path proves the distance is not too short.
 template <class Geodesic, class Query>
 ::testing::AssertionResult path_is_on_the_surface(const Geodesic& g, const Mesh& m, const Query& query, double tol)
 {

@@ -27,6 +27,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Edge_windows.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Goal_bound.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
@@ -65,6 +66,7 @@ struct Propagation_request
   std::vector<Index> stop_vertices;   // stop once these are final; empty: run to the end
   bool record_windows = true;         // keep what surface queries need
   Merging_tolerance<FT> approximation;   // epsilon 0: exact
+  const Goal_bound<FT>* goal = nullptr;   // a search towards one point: drop what cannot reach it in time
 };
 
 // What it gives: every finite distance is exact, and no distance above
@@ -120,6 +122,7 @@ public:
   {
     const std::size_t nv = m_mesh.number_of_vertices, nh = m_mesh.origin.size();
     m_maximum_distance = request.maximum_distance;
+    m_goal = request.goal;
     m_distance = &result.distance;
     m_nearest_source = &result.nearest_source;
     m_error = &result.error_bound;
@@ -237,7 +240,7 @@ private:
   void update_distance(Index v, const FT& d, Index source, const FT& error)
   {
     FT& dv = (*m_distance)[v];
-    if(!(d < dv) || d > m_maximum_distance) return;
+    if(!(d < dv) || d > m_maximum_distance || (m_goal && !m_goal->admits(v, d))) return;
     dv = d;
     (*m_nearest_source)[v] = source;
     (*m_error)[v] = error;
@@ -418,6 +421,7 @@ private:
       w.exact0 = w.exact1 = true;
       w.hops = 1;   // about to cross its edge
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
+      if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
       const FT db = (*m_distance)[b], da = (*m_distance)[a];
       if(Rules::checking_with_vertices &&
          (m_margin.shorter(db + L, w.distance_at_b1()) || m_margin.shorter(da + L, w.distance_at_b0()))) {
@@ -466,6 +470,7 @@ private:
       w.exact0 = w.exact1 = false;
       w.hops = 1;
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
+      if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
       if(Rules::edge_trimming && !survives_trimming(w, target)) continue;
       ++m_stats->windows_from_pseudo_sources;
       m_output.clear();
@@ -741,6 +746,7 @@ private:
     n.k1 = o.key_offset + x1;
     n.exact0 = n.exact1 = true;
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
+    if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
     if(Rules::checking_with_vertices &&
        is_dominated_by_vertices(n, o.length, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
       ++m_stats->pruned_vertex_check;
@@ -812,6 +818,12 @@ private:
   }
 
   bool is_beyond_maximum_distance(const Window& w) const { return nearest_distance(w) > m_maximum_distance; }
+
+  // A search towards one point: w, on halfedge h, carries no path that reaches it in time.
+  bool misses_goal(const Window& w, Index h) const
+  {
+    return m_goal && !m_goal->admits(w, m_mesh.origin[h], m_mesh.origin[next_halfedge(h)], m_mesh.length[h]);
+  }
 
   // The pairwise check of Rules 2 and 3, or, for two windows that overlap,
   // MMP's trimming in its place (VTP-Trimming).
@@ -984,6 +996,7 @@ private:
   std::vector<FT>* m_error = nullptr;
   Merging_tolerance<FT> m_approximation;
   FT m_maximum_distance = infinity();
+  const Goal_bound<FT>* m_goal = nullptr;
   Statistics* m_stats = nullptr;
   Recorded_windows<FT>* m_record = nullptr;
 
