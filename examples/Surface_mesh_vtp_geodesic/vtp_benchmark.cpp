@@ -4,6 +4,7 @@
 // preprocessing; the best of --repeat runs is reported.
 //
 //   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] [--variants] [--approximation]
+//                      [--point-to-point]
 //
 // Besides the default propagation (which keeps the windows for surface
 // queries) it times one that keeps only vertex distances, and one stopped
@@ -19,6 +20,11 @@
 // --approximation prints instead the approximation algorithm at epsilon_rel
 // 1e-2, 1e-3 and 1e-4 against the exact mode and Heat_method_3: windows
 // propagated, time and memory, and the errors relative to the exact distances.
+// --point-to-point prints instead, for targets at 30 %, 60 % and 90 % of the
+// largest distance from V, shortest_distance_between() (epsilon_rel 1e-2,
+// 1e-3, 1e-4) against propagate() stopped at the target, both without and
+// with the path: time, windows of each search, and the distance against the
+// full field.  One object, built once: the times leave its constructor out.
 
 #include "read_triangle_mesh.h"
 
@@ -249,6 +255,64 @@ void print_approximation_row(const char* name, const Run& r, const Run& exact, d
                 max_absolute / diagonal, above);
 }
 
+// The point-to-point table (see the header).
+void print_point_to_point(const Mesh& mesh, vertex_descriptor s, int repeat)
+{
+  namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
+  typedef CGAL::Surface_mesh_vtp_geodesic<Mesh> Geodesic;
+  Geodesic g(mesh);
+  g.add_source(s);
+  g.propagate(vtp::record_windows(false));
+  std::vector<double> full;
+  for(vertex_descriptor v : vertices(mesh)) full.push_back(g.distance(v));
+  double largest = 0;
+  for(double d : full) if(std::isfinite(d)) largest = (std::max)(largest, d);
+  std::printf("%-11s %-34s %10s %10s %10s %10s %14s %14s %12s %10s\n", "target", "method", "time_s", "targeted/t",
+              "approx_s", "exact_s", "approx_windows", "exact_windows", "exact/target", "rel_error");
+  for(double share : { 0.3, 0.6, 0.9 }) {
+    std::size_t t = 0;
+    for(std::size_t i = 0; i < full.size(); ++i)
+      if(std::isfinite(full[i]) && std::abs(full[i] - share * largest) < std::abs(full[t] - share * largest)) t = i;
+    const vertex_descriptor target(static_cast<Mesh::size_type>(t));
+    const vertex_descriptor one[] = { target };
+    char label[32];
+    std::snprintf(label, sizeof label, "%.0f%% v%zu", 100 * share, t);
+    for(bool with_path : { false, true }) {
+      double targeted_s = 1e300;
+      std::size_t targeted_windows = 0;
+      for(int i = 0; i < repeat; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        g.propagate(vtp::stop_vertices(one).record_windows(with_path));
+        std::vector<Mesh::Point> path;
+        if(with_path) g.shortest_path_points_to_source_points(target, std::back_inserter(path));
+        targeted_s = (std::min)(targeted_s, seconds(start));
+        targeted_windows = g.statistics().windows_propagated;
+      }
+      std::printf("%-11s %-34s %10.4f %10.2f %10s %10s %14s %14zu %12.4f %10s\n", label,
+                  with_path ? "stop_vertices + path" : "stop_vertices", targeted_s, 1.0, "-", "-", "-",
+                  targeted_windows, 1.0, "-");
+      for(double epsilon : { 1e-2, 1e-3, 1e-4 }) {
+        double best = 1e300;
+        Geodesic::Point_to_point_result r;
+        for(int i = 0; i < repeat; ++i) {
+          const auto start = std::chrono::steady_clock::now();
+          std::vector<Mesh::Point> path;
+          r = with_path ? g.shortest_path_between(s, target, std::back_inserter(path), vtp::approximation(epsilon))
+                        : g.shortest_distance_between(s, target, vtp::approximation(epsilon));
+          best = (std::min)(best, seconds(start));
+        }
+        char name[64];
+        std::snprintf(name, sizeof name, "%s(%g)", with_path ? "shortest_path_between" : "shortest_distance_between", epsilon);
+        std::printf("%-11s %-34s %10.4f %10.2f %10.4f %10.4f %14zu %14zu %12.4f %10.3g\n", label, name, best,
+                    targeted_s / best, r.approximate_search.propagation_time_s, r.exact_search.propagation_time_s,
+                    r.approximate_search.windows_propagated, r.exact_search.windows_propagated,
+                    double(r.exact_search.windows_propagated) / double(targeted_windows),
+                    std::abs(r.distance - full[t]) / full[t]);
+      }
+    }
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -260,6 +324,7 @@ int main(int argc, char** argv)
   int source_count = 10;
   bool variants = false;
   bool approximation = false;
+  bool point_to_point = false;
   int batch_count = 16;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -268,10 +333,11 @@ int main(int argc, char** argv)
     else if(a == "--no-smsp") smsp = false;
     else if(a == "--variants") variants = true;
     else if(a == "--approximation") approximation = true;
+    else if(a == "--point-to-point") point_to_point = true;
     else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(0, std::atoi(argv[++i]));
     else if(a == "--batch" && i + 1 < argc) batch_count = (std::max)(0, std::atoi(argv[++i]));
     else if(!a.empty() && a[0] != '-' && path.empty()) path = a;
-    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] [--variants]\n"; return 1; }
+    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] [--variants] [--approximation] [--point-to-point]\n"; return 1; }
   }
   if(path.empty()) { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp]\n"; return 1; }
 
@@ -285,6 +351,12 @@ int main(int argc, char** argv)
                                     CGAL::square(bb.zmax() - bb.zmin()));
 
   const std::vector<vertex_descriptor> single(1, s);
+  if(point_to_point) {
+    std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d\n", path.c_str(),
+                static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)), source, repeat);
+    print_point_to_point(mesh, s, repeat);
+    return 0;
+  }
   if(approximation) {
     const Run exact = run_vtp(mesh, single, repeat);
     std::printf("mesh %s: %zu vertices, %zu faces, source %lld, best of %d, windows recorded (the default)\n", path.c_str(),

@@ -4,6 +4,7 @@
 //   vtp_geodesic_distances [MESH] [--source S]... [--max-distance D] [--target V]... [--approximate EPS]
 //                          [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]
 //                          [--output FILE] [--output-ply FILE] [--stats]
+//   vtp_geodesic_distances [MESH] [--source S] --target V... --point-to-point [--stats]
 //   vtp_geodesic_distances [MESH] --batch-sources FILE --batch-output FILE.npy [--threads N]
 //                          [--max-distance D] [--stats]
 //   vtp_geodesic_distances [MESH] --check
@@ -23,6 +24,9 @@
 // --target V          (repeatable) print V's distance, nearest source and shortest
 //                     path; without a full-field output the propagation stops as
 //                     soon as the targets' distances are final
+// --point-to-point    each --target by the exact search between two points
+//                     (Surazhsky et al. 2005, Section 5): the same lines, far
+//                     fewer windows; one --source, and no other output
 // --path-to V --path-output FILE   the shortest path from V to its nearest
 //                     source, as a polyline in CGAL's polylines format
 // --isolines N --isolines-output FILE   N isolines at evenly spaced distances
@@ -109,6 +113,7 @@ const char* const usage =
   "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3]\n"
   "         [--merge order-free|order-preserving] [--management vertex|face]\n"
   "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--approximate EPS] [--stats]\n"
+  "       vtp_geodesic_distances [MESH] [--source S] --target V... --point-to-point [--stats] [--rules ...] [--kernel ...]\n"
   "       vtp_geodesic_distances [MESH] --batch-sources FILE --batch-output FILE.npy [--threads N]\n"
   "         [--max-distance D] [--rules ...] [--merge ...] [--management ...] [--kernel ...] [--stats]\n"
   "       vtp_geodesic_distances [MESH] --check\n";
@@ -194,6 +199,7 @@ struct Options
   std::string kernel = "epick";
   bool stats = false;
   bool check = false;
+  bool point_to_point = false;
   std::set<std::string> given;   // the options on the command line
 };
 
@@ -338,7 +344,7 @@ Options parse(int argc, char** argv)
                                          "--batch-output", "--threads" };
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const bool known = valued.count(a) || a == "--stats" || a == "--check";
+    const bool known = valued.count(a) || a == "--stats" || a == "--check" || a == "--point-to-point";
     if(known && !o.given.insert(a).second && a != "--source" && a != "--target") fail("option " + a + " is given twice");
     if(valued.count(a)) {
       if(i + 1 >= argc) fail("option " + a + " needs a value");
@@ -392,6 +398,8 @@ Options parse(int argc, char** argv)
       o.stats = true;
     } else if(a == "--check") {
       o.check = true;
+    } else if(a == "--point-to-point") {
+      o.point_to_point = true;
     } else if(a == "--help" || a == "-h") {
       std::cout << usage << std::flush;
       if(!std::cout) fail("cannot write to standard output");
@@ -415,6 +423,14 @@ Options parse(int argc, char** argv)
       if(o.given.count(single))
         fail(std::string(single) + " is for one field: --batch-sources writes its fields to --batch-output only");
   if(batch && o.batch_sources.empty()) fail("--batch-sources takes a file name, not an empty string");
+  if(o.point_to_point) {
+    if(o.targets.empty()) fail("--point-to-point needs a --target");
+    if(o.sources.size() > 1) fail("--point-to-point searches from one --source, not " + std::to_string(o.sources.size()));
+    for(const char* other : { "--output-ply", "--path-to", "--isolines", "--max-distance", "--approximate",
+                              "--batch-sources", "--output" })
+      if(o.given.count(other))
+        fail(std::string("--point-to-point answers the targets only, exactly: it takes no ") + other);
+  }
   if(o.sources.empty()) o.sources.push_back(Source_argument());
   if(o.has_path_to != (o.given.count("--path-output") > 0)) fail("--path-to and --path-output go together");
   if((o.isolines > 0) != (o.given.count("--isolines-output") > 0)) fail("--isolines and --isolines-output go together");
@@ -668,6 +684,58 @@ void run_batch(const Options& options, const Smvg_example::Triangle_mesh_file& f
   }
 }
 
+// Each target by the exact search between two points, from the one source
+// (already added to `geodesic`): the lines of --target, the path reversed to
+// run from the target to the source.
+template <class Geodesic>
+void run_point_to_point(const Options& options, const Smvg_example::Triangle_mesh_file& file,
+                        const Mesh_indices& indices, const Geodesic& geodesic,
+                        const std::vector<vertex_descriptor>& targets, Results& r)
+{
+  typedef typename Geodesic::Point_3 Point;
+  const typename Geodesic::Source_point& source = geodesic.sources().front();
+  CGAL::Surface_mesh_vtp_geodesics_3::Statistics exact, approximate;
+  double preprocessing_s = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for(vertex_descriptor t : targets) {
+    std::vector<Point> path;
+    const auto found = source.is_vertex() ? geodesic.shortest_path_between(source.vertex, t, std::back_inserter(path))
+                                          : geodesic.shortest_path_between(source.location, t, std::back_inserter(path));
+    const double d = CGAL::to_double(found.distance);
+    std::reverse(path.begin(), path.end());
+    r.target_distance.push_back(d);
+    r.target_source.push_back(std::isinf(d) ? -1 : 0);
+    r.target_paths.push_back(to_mesh_kernel(path));
+    if(!std::isinf(d)) r.max_distance = (std::max)(r.max_distance, d);
+    preprocessing_s = found.exact_search.preprocessing_time_s;
+    CGAL::Surface_mesh_vtp_geodesics_3::internal::add_statistics(exact, found.exact_search);
+    CGAL::Surface_mesh_vtp_geodesics_3::internal::add_statistics(approximate, found.approximate_search);
+    exact.propagation_time_s += found.exact_search.propagation_time_s;
+    approximate.propagation_time_s += found.approximate_search.propagation_time_s;
+  }
+  const double searches_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(options.stats) {
+    typedef typename Geodesic::Geom_traits Traits;
+    char buffer[2048];
+    std::snprintf(buffer, sizeof buffer,
+                  ", \"kernel\": \"%s\", \"rules\": \"%s\", \"merge\": \"%s\", \"management\": \"%s\", \"vertices\": %zu, \"faces\": %zu, "
+                  "\"sources\": 1, \"targets\": %zu, \"point_to_point\": true, "
+                  "\"time_s\": %.6f, \"preprocessing_s\": %.6f, \"searches_s\": %.6f, "
+                  "\"exact_search_s\": %.6f, \"approximate_search_s\": %.6f, "
+                  "\"windows_propagated\": %zu, \"approximate_windows_propagated\": %zu, "
+                  "\"pruned_off_goal\": %zu, \"approximate_pruned_off_goal\": %zu, \"peak_windows\": %zu, "
+                  "\"vertices_popped\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
+                  options.kernel.c_str(), Traits::Pruning_rules::name(), Traits::Secondary_merge::name(),
+                  Traits::Wavefront_management::name(), indices.number_of_vertices(), file.file_faces.size(),
+                  targets.size(), preprocessing_s + searches_s, preprocessing_s, searches_s, exact.propagation_time_s,
+                  approximate.propagation_time_s, exact.windows_propagated, approximate.windows_propagated,
+                  exact.pruned_off_goal, approximate.pruned_off_goal,
+                  (std::max)(exact.peak_live_windows, approximate.peak_live_windows), exact.vertices_popped,
+                  r.max_distance, geodesic.memory_bytes());
+    r.stats = "{\"mesh\": " + json_string(options.mesh) + buffer;
+  }
+}
+
 // Everything but reading the mesh and writing, for one traits class; its
 // kernel sees the mesh's points through a conversion.
 template <class Traits>
@@ -707,6 +775,10 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
   }
   std::vector<vertex_descriptor> targets;
   for(long long t : options.targets) targets.push_back(indices.vertex(t, "--target"));
+  if(options.point_to_point) {
+    run_point_to_point(options, file, indices, geodesic, targets, r);
+    return;
+  }
   const vertex_descriptor path_to = options.has_path_to ? indices.vertex(options.path_to, "--path-to") : Mesh::null_vertex();
 
   // Targets alone need only their own distances: stop there.  (Without

@@ -88,7 +88,7 @@ if(TARGET vtp_geodesic_distances)
                      edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output
                      option_values max_distance_inf output_is_input output_twice all_or_nothing standard_output
                      stats_json answer_non_manifold_vertices answer_flipped_face answer_formats answer_components
-                     good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets approximate
+                     good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets point_to_point approximate
                      rules_unknown good_run_rule_sets kernel_unknown good_run_kernels
                      batch_options good_run_batch batch_progress)
   foreach(input ${SMVG_REFUSED_INPUTS})
