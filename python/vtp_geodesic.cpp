@@ -362,6 +362,23 @@ public:
     return points;
   }
 
+  // The exact distance between p and q by the search between two points, and
+  // the path from p to q; the solver's sources and distances are left alone.
+  std::pair<double, std::vector<Point_3> > shortest_path_between(const Point_argument& p, const Point_argument& q)
+  {
+    const Geodesic::Face_location lp = p.is_vertex ? Geodesic::Face_location() : location(p, "p");
+    const Geodesic::Face_location lq = q.is_vertex ? Geodesic::Face_location() : location(q, "q");
+    const vertex_descriptor vp = p.is_vertex ? vertex(p, "p") : Mesh::null_vertex();
+    const vertex_descriptor vq = q.is_vertex ? vertex(q, "q") : Mesh::null_vertex();
+    py::gil_scoped_release nogil;
+    std::vector<Point_3> points;
+    auto out = std::back_inserter(points);
+    const Geodesic& g = *m_geodesic;   // const: runs beside the other queries
+    const double d = p.is_vertex ? (q.is_vertex ? g.shortest_path_between(vp, vq, out) : g.shortest_path_between(vp, lq, out)).distance
+                                 : (q.is_vertex ? g.shortest_path_between(lp, vq, out) : g.shortest_path_between(lp, lq, out)).distance;
+    return std::make_pair(d, points);
+  }
+
   // The polylines of each level, in the order of `levels`.
   std::vector<std::vector<std::vector<Point_3> > > isolines(const std::vector<double>& levels)
   {
@@ -596,6 +613,17 @@ long as the distance (empty if no source is reachable).)doc")
          R"doc(The isolines of the distance field: for one level, a list of polylines, each a float64
 array of shape (k, 3) (a closed one repeats its first point); for a sequence of
 levels, one such list per level, in order. Every point lies on the exact level set.)doc")
+    .def("shortest_path_between",
+         [](Solver& s, py::handle p, py::handle q) {
+           const auto r = s.shortest_path_between(read_point(p, "p"), read_point(q, "q"));
+           return py::make_tuple(r.first, points_array(r.second));
+         },
+         py::arg("p"), py::arg("q"),
+         R"doc(The exact geodesic distance between p and q (each a vertex index or a (face, (b0, b1, b2))
+tuple) and the shortest path from p to q, as (distance, float64 array of shape
+(k, 3), p first, q last), by the search between two points of Surazhsky et al.
+2005, Section 5: far cheaper than distances() for one pair. inf and an empty
+path if no path joins them. The solver's sources and distances are left alone.)doc")
     .def("nearest_source", [](Solver& s) { return vector_array(s.nearest_source()); },
          R"doc(For every vertex, the position in the last `sources` of its nearest source (an int64
 array of length n; -1 where no source is reachable). A source given twice counts

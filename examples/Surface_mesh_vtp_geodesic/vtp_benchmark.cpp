@@ -297,9 +297,11 @@ void print_point_to_point(const Mesh& mesh, vertex_descriptor s, int repeat)
         for(int i = 0; i < repeat; ++i) {
           const auto start = std::chrono::steady_clock::now();
           std::vector<Mesh::Point> path;
-          r = with_path ? g.shortest_path_between(s, target, std::back_inserter(path), vtp::approximation(epsilon))
-                        : g.shortest_distance_between(s, target, vtp::approximation(epsilon));
-          best = (std::min)(best, seconds(start));
+          const Geodesic::Point_to_point_result run =
+            with_path ? g.shortest_path_between(s, target, std::back_inserter(path), vtp::approximation(epsilon))
+                      : g.shortest_distance_between(s, target, vtp::approximation(epsilon));
+          const double time = seconds(start);
+          if(time < best) { best = time; r = run; }   // the searches' own times from the best run
         }
         char name[64];
         std::snprintf(name, sizeof name, "%s(%g)", with_path ? "shortest_path_between" : "shortest_distance_between", epsilon);

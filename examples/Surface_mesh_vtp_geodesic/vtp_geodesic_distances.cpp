@@ -39,7 +39,8 @@
 //                     every distance D~ is at most the exact D and D - D~ <= EPS D~;
 //                     0 is the exact algorithm
 // --rules R           the pruning rule set: vtp (default), chen-han, mmp, trimming, exhaustive,
-//                     no-rule-1, no-rules-2-3
+//                     no-rule-1, no-rules-2-3, or approximation (VTP's with --approximate 1e-3
+//                     unless --approximate says otherwise)
 // --merge M           the secondary merger: order-free (default, VTP) or order-preserving (OPVTP)
 // --management W      the wavefront: vertex (default, VTP) or face (FTP)
 // --kernel N          the number type and traits: epick (default), simple-cartesian,
@@ -110,7 +111,7 @@ typedef Smvg_example::Checked_writer Writer;
 const char* const usage =
   "usage: vtp_geodesic_distances [MESH] [--source V|f:F:b0,b1,b2|e:H:t]... [--max-distance D]\n"
   "         [--target V]... [--path-to V --path-output FILE] [--isolines N --isolines-output FILE]\n"
-  "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3]\n"
+  "         [--output FILE] [--output-ply FILE] [--rules vtp|chen-han|mmp|trimming|exhaustive|no-rule-1|no-rules-2-3|approximation]\n"
   "         [--merge order-free|order-preserving] [--management vertex|face]\n"
   "         [--kernel epick|simple-cartesian|filtered|long-double|mpfr] [--approximate EPS] [--stats]\n"
   "       vtp_geodesic_distances [MESH] [--source S] --target V... --point-to-point [--stats] [--rules ...] [--kernel ...]\n"
@@ -363,7 +364,8 @@ Options parse(int argc, char** argv)
       else if(a == "--path-output") o.path_output = value;
       else if(a == "--isolines-output") o.isolines_output = value;
       else if(a == "--rules") {
-        require_one_of(a, value, { "vtp", "chen-han", "mmp", "trimming", "exhaustive", "no-rule-1", "no-rules-2-3" });
+        require_one_of(a, value, { "vtp", "chen-han", "mmp", "trimming", "exhaustive", "no-rule-1", "no-rules-2-3",
+                                          "approximation" });
         o.rules = value;
       } else if(a == "--merge") {
         require_one_of(a, value, { "order-free", "order-preserving" });
@@ -626,6 +628,14 @@ private:
   std::chrono::steady_clock::time_point m_start;
 };
 
+// The epsilon_rel of --approximate, or else the rule set's own (0 but for --rules approximation).
+template <class Geodesic>
+double approximation_of(const Options& options)
+{
+  if(options.given.count("--approximate")) return options.approximate;
+  return Geodesic::Geom_traits::Pruning_rules::default_approximation;
+}
+
 // Many independent fields, one per line of --batch-sources.
 template <class Geodesic>
 void run_batch(const Options& options, const Smvg_example::Triangle_mesh_file& file, const Mesh_indices& indices,
@@ -652,6 +662,7 @@ void run_batch(const Options& options, const Smvg_example::Triangle_mesh_file& f
   namespace vtp = CGAL::Surface_mesh_vtp_geodesics_3::parameters;
   Progress_bar bar;
   const auto matrix = geodesic.distance_matrix(fields, vtp::maximum_distance(FT(options.max_distance))
+                                                         .approximation(approximation_of<Geodesic>(options))
                                                          .number_of_threads(static_cast<std::size_t>(options.threads))
                                                          .progress(std::ref(bar)));
   const std::size_t n = indices.number_of_vertices();   // the file's vertices come first in the mesh
@@ -791,7 +802,7 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
   geodesic.propagate(vtp::maximum_distance(FT(options.max_distance))
                        .stop_vertices(full_field ? no_targets : targets)
                        .record_windows(need_windows)
-                       .approximation(options.approximate));
+                       .approximation(approximation_of<Geodesic>(options)));
   const CGAL::Surface_mesh_vtp_geodesics_3::Statistics& s = geodesic.statistics();
 
   double max_error_bound = 0;
@@ -837,7 +848,7 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
                   s.pruned_rule_1, s.pruned_rule_2, s.pruned_rule_3, s.pruned_one_angle_one_split,
                   s.pruned_edge_trimming, s.pruned_vertex_check, s.pruned_repeated_crossing,
                   s.pseudo_source_emissions, s.unreachable_vertices, r.max_distance, geodesic.memory_bytes(),
-                  options.approximate, s.merged_windows, max_error_bound);
+                  approximation_of<Geodesic>(options), s.merged_windows, max_error_bound);
     r.stats = "{\"mesh\": " + json_string(options.mesh) + buffer;
   }
 }
@@ -897,6 +908,7 @@ Run run_with_rules(const Options& options)
   if(options.rules == "exhaustive") return run_with_merge<vtp::Exhaustive_pruning>(options);
   if(options.rules == "no-rule-1") return run_with_merge<vtp::Without_rule_1_pruning>(options);
   if(options.rules == "no-rules-2-3") return run_with_merge<vtp::Without_rules_2_3_pruning>(options);
+  if(options.rules == "approximation") return run_with_merge<vtp::Mmp_approximation>(options);
   return run_with_merge<vtp::Vtp_pruning>(options);
 }
 

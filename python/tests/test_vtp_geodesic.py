@@ -370,6 +370,23 @@ def test_bad_input_raises_value_error(call, message):
         call()
 
 
+def test_shortest_path_between_two_points_is_the_full_fields_distance():
+    _, (V, F) = cgal_mesh("elephant.off")
+    solver = vtp_geodesic.Solver(V, F)
+    d = solver.distances(0)
+    for q in (100, 2000, (40, (0.2, 0.3, 0.5))):
+        distance, path = solver.shortest_path_between(0, q)
+        expected = d[q] if isinstance(q, int) else solver.distance_at(*q)
+        assert distance == pytest.approx(expected, rel=1e-12)
+        assert np.allclose(path[0], V[0], rtol=0, atol=0)
+        assert float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()) == pytest.approx(distance, rel=1e-12)
+    assert np.array_equal(solver.distances(0), d)   # the solver's field is left alone
+    distance, path = solver.shortest_path_between((40, (0.2, 0.3, 0.5)), (40, (0.2, 0.3, 0.5)))
+    assert distance == 0 and path.shape == (1, 3)
+    with pytest.raises(ValueError):
+        solver.shortest_path_between(0, len(V))
+
+
 def test_bad_queries_raise_value_error_and_leave_the_solver_usable():
     solver = vtp_geodesic.Solver(V4, F4)
     with pytest.raises(RuntimeError, match=r"Solver.path: call Solver.distances\(sources\) first"):

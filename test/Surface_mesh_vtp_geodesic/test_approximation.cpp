@@ -215,6 +215,46 @@ INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Approximation,
                                            "elephant-with-holes.off", "loop:elephant.off"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return sanitize_test_name(i.param); });
 
+// The rule set tag selects the mode: by default its propagate() and distance_matrix() are
+// approximation(1e-3) of the default rules, bit for bit, and approximation(0) is exact again.
+TEST(Approximation_tag, selects_the_mode_like_the_other_rule_sets)
+{
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<K, CGAL::Surface_mesh_vtp_geodesics_3::Mmp_approximation> Traits;
+  typedef CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> Approximate;
+  std::shared_ptr<const Mesh> mesh = cached_cgal_mesh("elephant.off");
+  ASSERT_TRUE(mesh);
+  const vertex_descriptor s = first_non_isolated_vertex(*mesh);
+  Geodesic g(*mesh);
+  g.add_source(s);
+  g.propagate(vtp::approximation(1e-3));
+  const std::vector<double> expected = distances_of(g, *mesh);
+  const std::size_t expected_windows = g.statistics().windows_propagated;
+  g.propagate();
+  const std::vector<double> exact = distances_of(g, *mesh);
+
+  Approximate a(*mesh);
+  a.add_source(s);
+  a.propagate();
+  std::vector<double> d;
+  for(vertex_descriptor v : vertices(*mesh)) d.push_back(a.distance(v));
+  EXPECT_EQ(d, expected);
+  EXPECT_EQ(a.statistics().windows_propagated, expected_windows);
+  EXPECT_GT(a.statistics().merged_windows, 0u);
+  EXPECT_NE(d, exact);
+
+  const vertex_descriptor one[] = { s };
+  const auto m = a.distance_matrix(one);
+  EXPECT_EQ(std::vector<double>(m.distances.begin(), m.distances.end()), expected);
+  EXPECT_EQ(m.statistics.merged_windows, a.statistics().merged_windows);
+  EXPECT_EQ(g.distance_matrix(one, vtp::approximation(1e-3)).distances, m.distances);
+
+  a.propagate(vtp::approximation(0));
+  d.clear();
+  for(vertex_descriptor v : vertices(*mesh)) d.push_back(a.distance(v));
+  EXPECT_EQ(d, exact);
+  EXPECT_EQ(a.statistics().merged_windows, 0u);
+}
+
 TEST(Approximation_parameters, bad_values_are_refused)
 {
   std::shared_ptr<const Mesh> mesh = cached_cgal_mesh("elephant.off");

@@ -169,6 +169,37 @@ TEST(Point_to_point_corner_cases, an_exact_first_search_and_the_object_left_alon
   EXPECT_THROW(g.shortest_distance_between(s, vertex(num_vertices(*m) + 3)), std::invalid_argument);
 }
 
+// Every rule set and wavefront answers the same, exactly; the approximation tag too.
+template <class Rules, class Management = CGAL::Surface_mesh_vtp_geodesics_3::Vertex_sorted_management>
+double distance_with(const Mesh& m, vertex_descriptor s, vertex_descriptor t)
+{
+  typedef CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules, CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge,
+                                                 Management> Traits;
+  const CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits> g(m);
+  const auto r = g.shortest_distance_between(s, t);
+  EXPECT_EQ(r.exact_search_runs, 1) << Rules::name() << " " << Management::name();
+  return r.distance;
+}
+
+TEST(Point_to_point_corner_cases, every_rule_set_gives_the_distance)
+{
+  namespace vtp3 = CGAL::Surface_mesh_vtp_geodesics_3;
+  std::shared_ptr<const Mesh> m = cached_cgal_mesh("elephant-with-holes.off");
+  ASSERT_TRUE(m);
+  Geodesic g(*m);
+  const vertex_descriptor s = vertex(5);
+  g.add_source(s);
+  g.propagate();
+  for(vertex_descriptor t : vertices_at_shares(vertex_distances(g, *m), {0.5, 0.95})) {
+    const double d = g.distance(t);
+    EXPECT_NEAR(distance_with<vtp3::Chen_han_pruning>(*m, s, t), d, 1e-12 * d);
+    EXPECT_NEAR(distance_with<vtp3::Mmp_trimming>(*m, s, t), d, 1e-12 * d);
+    EXPECT_NEAR(distance_with<vtp3::Vtp_trimming>(*m, s, t), d, 1e-12 * d);
+    EXPECT_NEAR((distance_with<vtp3::Vtp_pruning, vtp3::Face_sorted_management>(*m, s, t)), d, 1e-12 * d);
+    EXPECT_NEAR(distance_with<vtp3::Mmp_approximation>(*m, s, t), d, 1e-12 * d);
+  }
+}
+
 TEST(Point_to_point_corner_cases, one_point_one_face_and_no_path)
 {
   // Two unit squares, each of two triangles, far apart: two components.

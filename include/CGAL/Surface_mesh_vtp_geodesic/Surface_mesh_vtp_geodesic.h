@@ -326,7 +326,7 @@ public:
   ///                           vertex distance is then a lower bound `D~ <= D` with
   ///                           `D - D~ <= epsilon_rel * D~` (see `error_bound()`); `0` is exact}
   ///     \cgalParamType{`double`, finite and `>= 0`}
-  ///     \cgalParamDefault{`0`}
+  ///     \cgalParamDefault{`Geom_traits::Pruning_rules::default_approximation`: `0` but for `Mmp_approximation`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{approximation_local_share}
   ///     \cgalParamDescription{the share of `epsilon_rel` one merge may use}
@@ -338,7 +338,7 @@ public:
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {
     namespace vtp_np = Surface_mesh_vtp_geodesics_3::internal_np;
-    const auto approximation = merging_tolerance(np, 0.);
+    const auto approximation = merging_tolerance(np, Geom_traits::Pruning_rules::default_approximation);
     m_request.maximum_distance = internal_length(parameters::choose_parameter(
       parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()));
     m_request.record_windows = parameters::choose_parameter(parameters::get_parameter(np, vtp_np::record_windows), true);
@@ -370,7 +370,7 @@ public:
   /// runs its own propagation with its own buffers, reused from field to field, so the
   /// memory grows with the threads, not with the fields.  Row `k` of the result is the
   /// field of `fields[k]`, equal bit for bit to the vertex distances `propagate()` gives
-  /// with those sources and the same `maximum_distance` and `stop_vertices`.
+  /// with those sources and the same `maximum_distance`, `stop_vertices` and `approximation`.
   ///
   /// The object's own sources and distances are neither used nor changed: the call is
   /// `const`, and may run while other threads query the object.
@@ -391,6 +391,11 @@ public:
   ///                           (a `K x T` matrix), each field stopping as soon as they are final}
   ///     \cgalParamType{a range of `vertex_descriptor` (an array is held by reference)}
   ///     \cgalParamDefault{empty: every vertex, in the order of `vertices(tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{approximation}
+  ///     \cgalParamDescription{as for `propagate()`, for every field (also `approximation_local_share`)}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{`Geom_traits::Pruning_rules::default_approximation`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_threads}
   ///     \cgalParamDescription{the threads that run fields; 0 is every core.  Without TBB
@@ -427,6 +432,7 @@ public:
     }
     Propagation_request request;
     request.record_windows = false;
+    request.approximation = merging_tolerance(np, Geom_traits::Pruning_rules::default_approximation);
     request.maximum_distance = internal_length(parameters::choose_parameter(
       parameters::get_parameter(np, vtp_np::maximum_distance), Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()));
     std::vector<internal_index> columns;
@@ -505,7 +511,7 @@ public:
   ///     \cgalParamDescription{the `epsilon_rel` of the approximate search from `q`: larger makes it
   ///                           cheaper and the exact search wider; `0` makes it an exact search}
   ///     \cgalParamType{`double`, finite and `>= 0`}
-  ///     \cgalParamDefault{`1e-3`}
+  ///     \cgalParamDefault{`1e-2` (the fastest of 1e-1 to 1e-4 on the data set's meshes)}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
@@ -1162,7 +1168,7 @@ private:
   Point_to_point_result point_to_point(const Point_source& s, const Point_source& t, const NamedParameters& np,
                                        std::vector<Path_event>* path) const
   {
-    const auto approximation = merging_tolerance(np, 1e-3);
+    const auto approximation = merging_tolerance(np, 1e-2);
     auto point = [this](internal_index v) { return internal_point(v); };
     Surface_mesh_vtp_geodesics_3::internal::Point_to_point_search<FT, Geom_traits, decltype(point)> search(m_mesh, m_traits, point);
     Surface_mesh_vtp_geodesics_3::internal::Point_to_point_outcome<FT> o;

@@ -8,6 +8,7 @@
 // Vtp_pruning and changes the switches it names.  Every rule is sound on its
 // own, so every rule set gives the same distances; they differ in how many
 // windows they propagate and in time (Table 3 and Fig. 12 of the paper).
+// Mmp_approximation alone approximates, by default.
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_PRUNING_RULES_H
@@ -44,6 +45,9 @@ struct Vtp_pruning
   /// reached it, and a new window and the overlapping ones, waiting or
   /// propagated, are cut where their distances tie (excludes `rules_2_3`)
   static constexpr bool edge_trimming = false;
+  /// the `epsilon_rel` of MMP's approximation (Surazhsky et al. 2005, Section 4) that `propagate()`
+  /// and `distance_matrix()` run when no `approximation` parameter is given; `0`: exact
+  static constexpr double default_approximation = 0;
   static const char* name() { return "vtp"; }
 };
 
@@ -130,6 +134,20 @@ struct Vtp_trimming : Vtp_pruning
 {
   static constexpr bool pairwise_trimming = true;
   static const char* name() { return "trimming"; }
+};
+
+/*!
+  \ingroup PkgSurfaceMeshVtpGeodesicTraitsClasses
+  MMP's approximation with a bounded error (Surazhsky et al. 2005, Section 4) on VTP's rules:
+  `propagate()` and `distance_matrix()` merge adjacent windows with `epsilon_rel` 1e-3 unless an
+  `approximation` parameter says otherwise (`approximation(0)` is then the exact algorithm).  The
+  one rule set whose distances differ from the others': each is a lower bound within
+  `epsilon_rel` of them (see the manual, "Approximate Distances with a Guaranteed Bound").
+*/
+struct Mmp_approximation : Vtp_pruning
+{
+  static constexpr double default_approximation = 1e-3;
+  static const char* name() { return "approximation"; }
 };
 
 /*!

@@ -10,7 +10,8 @@
 //      to the source s, a lower bound of the geodesic one);
 //   3. a path from s traced back in that field: its length, if shorter, is U;
 //   4. the exact search from s, keeping only windows with a point where
-//      D_s(p) + L_t(p) <= U, L_t from step 2 (Goal_bound.h);
+//      D_s(p) + L_t(p) <= U, L_t from step 2 (Goal_bound.h), stopped once
+//      the distance of t is final;
 //   5. the shortest path traced back from t in that field.
 //
 // L_t at a vertex v: the approximate distance is a lower bound where the
@@ -141,6 +142,7 @@ public:
     request.approximation = Merging_tolerance<FT>();
     request.record_windows = with_path || !t.is_vertex();
     request.goal = &towards_t;
+    if(t.is_vertex()) request.stop_vertices.assign(1, t.vertex);   // stopped once final (a point: by U)
     const FT bounds[] = { (std::min)(out.traced_bound * slack(), edge_bound), edge_bound, inf };
     for(const FT& bound : bounds) {
       if(bound == inf) request.goal = nullptr;   // the last resort: unpruned

@@ -353,10 +353,16 @@ private:
 
   // A safety net: windows waiting in front of a face none of whose vertices
   // was ever reached.  Visiting the face lets them go on.
+  // In halfedge order, as a scan of all would; but only the listed ones: a
+  // search towards a goal gets here often, with few windows left.
   void visit_faces_with_pending_windows()
   {
-    for(Index h = 0; h < static_cast<Index>(m_pending.size()); ++h)
+    std::sort(m_pending_halfedges.begin(), m_pending_halfedges.end());
+    for(Index h : m_pending_halfedges) {
+      m_is_listed_pending[h] = 0;
       if(!m_pending[h].empty()) visit_face(face_of(h));
+    }
+    m_pending_halfedges.clear();
     m_pending_count = 0;   // all moved on: the outer loop always progresses
     geodesic_update();
   }
