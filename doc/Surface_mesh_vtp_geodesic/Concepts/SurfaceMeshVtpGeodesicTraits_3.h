@@ -49,14 +49,16 @@ public:
   /// - `Mmp_trimming`: VTP-MMP, MMP's window trimming on every edge alone;
   /// - `Vtp_trimming`: VTP-Trimming, VTP with MMP's trimming where two windows overlap;
   /// - `Exhaustive_pruning`: VTP-Exhaustive, the pairwise checks on every pair;
-  /// - `Without_rule_1_pruning` and `Without_rules_2_3_pruning`: the ablations of the paper's Fig. 12.
+  /// - `Without_rule_1_pruning` and `Without_rules_2_3_pruning`: the ablations of the paper's Fig. 12;
+  /// - `Mmp_approximation`: VTP's rules with MMP's approximation (`epsilon_rel` 1e-3) by default.
   ///
   /// Each derives from `Vtp_pruning` and has the `static constexpr bool` switches
   /// `rule_1`, `rules_2_3`, `exhaustive`, `checking_with_vertices`, `one_angle_one_split`,
-  /// `pairwise_trimming` and `edge_trimming`, and a `static const char* name()`. The class checks at compile
-  /// time that `rule_1` is a `const bool`. Every rule set gives the same distances; they
-  /// differ in windows propagated, memory and time (see the manual, "Choosing a Rule Set
-  /// and a Kernel").
+  /// `pairwise_trimming` and `edge_trimming`, the `static constexpr double default_approximation`
+  /// (the `epsilon_rel` of `propagate()` without an `approximation` parameter), and a
+  /// `static const char* name()`. The class checks at compile time that `rule_1` is a `const bool`.
+  /// Every exact rule set gives the same distances; they differ in windows propagated, memory and
+  /// time (see the manual, "Choosing a Rule Set and a Kernel").
   typedef unspecified_type Pruning_rules;
 
   /// The secondary merger tag: `CGAL::Surface_mesh_vtp_geodesics_3::Order_free_merge` (VTP,
