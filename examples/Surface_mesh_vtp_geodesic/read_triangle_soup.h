@@ -238,8 +238,14 @@ inline void read_obj(std::string_view text, Triangle_soup& soup)
     const std::string where = in_line(lines.line());
     if(t[0] == "v") {
       const std::string vertex = "vertex " + std::to_string(soup.points.size() + 1) + where;
-      if(t.size() < 4) refuse(vertex + " has " + std::to_string(t.size() - 1) + " coordinates, not 3");
-      soup.points.push_back(point_from(t[1], t[2], t[3], vertex));   // then w, or a colour
+      // x y z, then w or an r g b colour (read, not used): nothing else.
+      if(t.size() != 4 && t.size() != 5 && t.size() != 7)
+        refuse(vertex + " has " + std::to_string(t.size() - 1) + " numbers, not 3 (x y z), 4 (and w) or 6 (and a colour)");
+      for(std::size_t k = 4; k < t.size(); ++k) {
+        double ignored;
+        if(!parse_finite(t[k], ignored)) refuse(vertex + ": " + quoted(t[k]) + " is not a finite number");
+      }
+      soup.points.push_back(point_from(t[1], t[2], t[3], vertex));
     } else if(t[0] == "f") {
       const std::size_t f = soup.triangles.size();
       if(t.size() != 4) refuse(CGAL::Surface_mesh_vtp_geodesics_3::internal::non_triangle_face_message(f, t.size() - 1, where));

@@ -1009,6 +1009,12 @@ int main(int argc, char** argv)
   try {
     if(options.check) r.stats = check_report(options, file);
     else run_of(options)(options, file, indices, r);
+  } catch(const std::bad_alloc&) {
+    fail("not enough memory");
+  } catch(const std::exception& e) {   // the library refuses the mesh, or fails on it
+    fail(options.mesh + ": " + e.what());
+  }
+  try {
     outputs.commit();
   } catch(const Smvg_example::Write_error& e) {
     fail(e.what());

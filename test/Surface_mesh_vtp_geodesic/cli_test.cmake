@@ -189,6 +189,9 @@ set(refusal_obj_index_fraction "face 1 \\(line 6\\): '4.7' is not a vertex index
 set(refusal_obj_index_zero "face 1 \\(line 6\\): '0' is not a vertex index")
 set(refusal_obj_index_out_of_range "face 1 \\(line 6\\): vertex index 5 is out of range")
 set(refusal_obj_nan "vertex 3 \\(line 3\\): 'nan' is not a finite number")
+set(refusal_edge_too_short_to_square "edge_too_short_to_square.off: Surface_mesh_vtp_geodesic: an edge is about 6.53e-201 of the mesh's size, less than the 1.49e-154 whose square")
+set(refusal_obj_vertex_junk "vertex 3 \\(line 3\\): 'x1' is not a finite number")
+set(refusal_obj_vertex_too_many "vertex 3 \\(line 3\\) has 5 numbers, not 3 \\(x y z\\), 4 \\(and w\\) or 6 \\(and a colour\\)")
 
 if(CASE MATCHES "^refuse_(.*)$")
   set(name "${CMAKE_MATCH_1}")
@@ -197,8 +200,10 @@ if(CASE MATCHES "^refuse_(.*)$")
   endif()
   file(GLOB input "${inputs}/${name}.*")
   expect_refusal("${refusal_${name}}" "${input}")
-  # --check refuses it the same way.
-  expect_refusal("${refusal_${name}}" "${input}" --check)
+  # --check refuses it the same way, when the reader does (the library refuses the others).
+  if(NOT name STREQUAL "edge_too_short_to_square")
+    expect_refusal("${refusal_${name}}" "${input}" --check)
+  endif()
 elseif(CASE STREQUAL "missing_file")
   expect_refusal("does_not_exist.off: cannot open it: No such file or directory" "${WORK_DIR}/does_not_exist.off")
   # A file name with a newline still gives one line.
@@ -431,7 +436,7 @@ elseif(CASE STREQUAL "answer_flipped_face")
   expect_success("${inputs}/flipped_face.off" --check)
   expect_json("${stdout}" flipped_faces 1)
 elseif(CASE STREQUAL "answer_formats")
-  foreach(file tetrahedron.obj tetrahedron_refs.obj tetrahedron_ascii.ply tetrahedron_binary.ply tetrahedron_ascii.stl
+  foreach(file tetrahedron.obj tetrahedron_refs.obj tetrahedron_w_colours.obj tetrahedron_ascii.ply tetrahedron_binary.ply tetrahedron_ascii.stl
                tetrahedron_binary.stl tetrahedron_colors.off)
     expect_success("${inputs}/${file}")
     check_tetrahedron_lines("${stdout}")

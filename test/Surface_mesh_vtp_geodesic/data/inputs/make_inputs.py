@@ -72,6 +72,9 @@ write("components.off", off(TET_POINTS + [(5, 0, 0), (6, 0, 0), (5, 1, 0), (0, 9
 write("zero_area_face.off", off([(0, 0, 0), (2, 0, 0), (1, 0, 0), (1, 1, 0)], [(0, 1, 2), (0, 2, 3), (2, 1, 3)]))
 # The tetrahedron in every format.
 write("tetrahedron.obj", obj(TET_POINTS, TET_FACES, "%d/1/%d %d//%d %d" if False else "%d %d %d"))
+# x y z w on one vertex, x y z r g b on another.
+write("tetrahedron_w_colours.obj", obj(TET_POINTS, TET_FACES).replace("v 1.0 1.0 1.0", "v 1.0 1.0 1.0 1.0")
+                                   .replace("v -1.0 -1.0 1.0", "v -1.0 -1.0 1.0 0.5 0.25 1"))
 write("tetrahedron_refs.obj", "# v/vt/vn references and relative indices\n" + obj(TET_POINTS, [])
       + "vt 0 0\nvn 0 0 1\ng tet\nusemtl none\nf 1/1/1 2/1/1 3/1/1\nf -4//1 -1//1 -3//1\nf 1 3 4\nf -3 -1 -2\n")
 write("tetrahedron_ascii.ply", "ply\nformat ascii 1.0\ncomment the tetrahedron\nelement vertex 4\n"
@@ -125,3 +128,7 @@ write("obj_index_fraction.obj", obj(TET_POINTS, TET_FACES).replace("f 1 4 2", "f
 write("obj_index_zero.obj", obj(TET_POINTS, TET_FACES).replace("f 1 4 2", "f 1 4 0"))
 write("obj_index_out_of_range.obj", obj(TET_POINTS, TET_FACES).replace("f 1 4 2", "f 1 4 5"))
 write("obj_nan.obj", obj(TET_POINTS, TET_FACES).replace("v -1.0 1.0 -1.0", "v -1.0 nan -1.0"))
+# Edges of length 1 in a mesh 1e200 across: their squares relative to its size would underflow.
+write("edge_too_short_to_square.off", off([(0, 0, 0), (1, 0, 0), (0, 1, 0), (1e200, 0, 0)], [(0, 1, 2), (1, 3, 2)]))
+write("obj_vertex_junk.obj", obj(TET_POINTS, TET_FACES).replace("v -1.0 1.0 -1.0", "v -1.0 1.0 -1.0 x1"))
+write("obj_vertex_too_many.obj", obj(TET_POINTS, TET_FACES).replace("v -1.0 1.0 -1.0", "v -1.0 1.0 -1.0 1 2"))
