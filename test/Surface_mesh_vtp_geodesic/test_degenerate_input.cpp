@@ -19,6 +19,24 @@ typedef Geodesic::Face_location Face_location;
 
 double euclid(const Point_3& a, const Point_3& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
 
+// A soup as the tool reads it (oriented, pinch vertices split and glued back
+// by the index map), propagated from its vertex 0.
+struct Soup_field
+{
+  Mesh mesh;
+  CGAL::Surface_mesh_vtp_geodesics_3::Triangle_soup_conversion conversion;
+  std::unique_ptr<Geodesic> geodesic;
+
+  Soup_field(const std::vector<Point_3>& points, const std::vector<std::array<std::size_t, 3> >& triangles)
+    : conversion(CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, mesh)),
+      geodesic(new Geodesic(mesh, CGAL::parameters::vertex_index_map(
+                                    CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion))))
+  {
+    geodesic->add_source(vertex_descriptor(0));
+    geodesic->propagate();
+  }
+};
+
 // A triangle soup that is edited, then turned into a Surface_mesh whose
 // vertex i is point i and whose face k is triangle k.
 struct Soup
@@ -501,12 +519,10 @@ TEST(Non_manifold_vertices, paths_through_pinches_and_zero_length_edges)
                                        Point_3(-1, 0, 0), Point_3(0, 0, 0), Point_3(0, 0, 0), Point_3(0, 0, -1)};
   // Vertices 0 and 5 are pinches; 5 and 6 are at one point, joined by an edge of face 3 (zero area).
   const std::vector<std::array<std::size_t, 3> > triangles = {{{0, 1, 2}}, {{0, 3, 1}}, {{0, 4, 5}}, {{5, 6, 7}}};
-  Mesh m;
-  const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
-  ASSERT_FALSE(conversion.split_vertices.empty());
-  Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
-  g.add_source(Soup::vd(0));
-  g.propagate();
+  const Soup_field field(points, triangles);
+  ASSERT_FALSE(field.conversion.split_vertices.empty());
+  const Mesh& m = field.mesh;
+  const Geodesic& g = *field.geodesic;
   const double sqrt3 = std::sqrt(3.);
   EXPECT_DOUBLE_EQ(g.distance(Soup::vd(5)), sqrt3);
   EXPECT_DOUBLE_EQ(g.distance(Soup::vd(6)), sqrt3);
@@ -584,11 +600,9 @@ TEST(Zero_area_faces, paths_along_lines_of_zero_area_faces_found_by_fuzzing)
      {{{0, 1, 2}}, {{0, 2, 3}}, {{3, 2, 4}}, {{2, 1, 6}}, {{2, 6, 4}}, {{4, 6, 5}}, {{5, 6, 7}}, {{4, 5, 7}}},
      {{Point_3(3, 2, 0), 2 + sqrt5}, {Point_3(5, 0, 0), sqrt5}}}};
   for(const Case& c : cases) {
-    Mesh m;
-    const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(c.points, c.triangles, m);
-    Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
-    g.add_source(Soup::vd(0));
-    g.propagate();
+    const Soup_field field(c.points, c.triangles);
+    const Mesh& m = field.mesh;
+    const Geodesic& g = *field.geodesic;
     for(const auto& expected : c.distances) {
       bool found = false;
       for(vertex_descriptor v : vertices(m))
@@ -634,11 +648,9 @@ TEST(Non_manifold_vertices, paths_through_a_cluster_whose_distances_tie_to_round
     Point_3(1, 1, 1),
     Point_3(1, -1, 1)};
   const std::vector<std::array<std::size_t, 3> > triangles = {{{0, 1, 2}}, {{2, 3, 4}}, {{5, 6, 3}}, {{3, 6, 7}}, {{2, 8, 9}}, {{10, 11, 12}}, {{13, 14, 12}}, {{15, 16, 17}}, {{18, 6, 19}}, {{18, 7, 6}}};
-  Mesh m;
-  const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
-  Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
-  g.add_source(Soup::vd(0));
-  g.propagate();
+  const Soup_field field(points, triangles);
+  const Mesh& m = field.mesh;
+  const Geodesic& g = *field.geodesic;
   std::size_t reached = 0;
   for(vertex_descriptor v : vertices(m)) {
     std::vector<Point_3> path;
@@ -680,11 +692,9 @@ TEST(Needle_faces, needle_tips_far_smaller_than_the_mesh_found_by_fuzzing)
   const std::vector<std::array<std::size_t, 3> > triangles = {
     {{4, 1, 6}}, {{6, 2, 3}}, {{5, 8, 6}}, {{10, 4, 6}}, {{11, 10, 7}}, {{10, 0, 4}},
     {{6, 8, 7}}, {{10, 6, 7}}, {{10, 11, 9}}, {{3, 5, 6}}, {{2, 6, 1}}, {{9, 0, 10}}};
-  Mesh m;
-  const auto conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
-  Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(conversion)));
-  g.add_source(Soup::vd(0));
-  g.propagate();
+  const Soup_field field(points, triangles);
+  const Mesh& m = field.mesh;
+  const Geodesic& g = *field.geodesic;
   std::size_t cluster = 0;
   for(vertex_descriptor v : vertices(m)) {
     const double d = g.distance(v);
