@@ -3,7 +3,8 @@
 // std::invalid_argument with a one-line message; a mesh that is read must be
 // a valid Surface_mesh holding the file's faces, and a propagation from
 // vertex 0 with recorded windows must give 0 there and a shortest path whose
-// length is the distance.
+// length is the distance; the search between vertex 0 and that vertex must
+// give the same distance and a path as long.
 
 #include "read_triangle_mesh.h"
 
@@ -84,6 +85,17 @@ void propagate(const Smvg_example::Triangle_mesh_file& file)
   if(!(std::abs(length - d) <= 1e-9 * (d + extent))) {
     std::fprintf(stderr, "fuzz_read_mesh: path length %.17g, distance %.17g\n", length, d);
     failure("the path's length is not the distance");
+  }
+  // The search between the two points gives that distance, and a path as long from 0 to `last`.
+  std::vector<Point_3> between;
+  const auto r = geodesic.shortest_path_between(vertex_descriptor(0), last, std::back_inserter(between));
+  double between_length = 0;
+  for(std::size_t i = 1; i < between.size(); ++i) between_length += std::sqrt(CGAL::squared_distance(between[i - 1], between[i]));
+  if(!(std::abs(r.distance - d) <= 1e-9 * (d + extent)) || !(std::abs(between_length - d) <= 1e-9 * (d + extent)) ||
+     between.empty() || !(between.front() == mesh.point(vertex_descriptor(0))) || !(between.back() == mesh.point(last))) {
+    std::fprintf(stderr, "fuzz_read_mesh: between the points %.17g (path %.17g, %zu points), field %.17g\n", r.distance,
+                 between_length, between.size(), d);
+    failure("the search between two points differs from the field");
   }
 }
 
