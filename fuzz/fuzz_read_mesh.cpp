@@ -4,7 +4,8 @@
 // a valid Surface_mesh holding the file's faces, and a propagation from
 // vertex 0 with recorded windows must give 0 there and a shortest path whose
 // length is the distance; the search between vertex 0 and that vertex must
-// give the same distance and a path as long.
+// give the same distance and a path as long.  A propagation may also report
+// the precision the mesh needs, which double lacks (a std::runtime_error).
 
 #include "read_triangle_mesh.h"
 
@@ -118,6 +119,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       propagate(file);
     } catch(const std::invalid_argument& e) {   // a mesh the library refuses (edges too short to square)
       check_refusal(e);
+    } catch(const std::runtime_error& e) {      // or the precision it needs, which double lacks
+      if(std::string_view(e.what()).find("shorter than the straight line") == std::string_view::npos) throw;
     }
   }
   return 0;

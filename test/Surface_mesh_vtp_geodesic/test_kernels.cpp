@@ -119,6 +119,31 @@ TEST(High_precision, agrees_with_the_double_models_and_smsp)
   }
 }
 
+// Found by fuzzing: a fan of faces 3.6e17 long around a cluster 60 across.  With double the
+// points near the faces' short ends are below the resolution of their long edges' frames,
+// and the distances came out about 20 % short, below the straight line; propagate() now
+// reports that rather than return them.  512-bit Gmpfr answers the mesh (its distances, as
+// every path's, at least the straight line; long double agrees to 1e-3 only).
+TEST(High_precision, distances_below_the_straight_line_are_reported)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/lost_precision.off", m), Load_status::ok);
+  const vertex_descriptor s(0), far(2);
+  CGAL::Surface_mesh_vtp_geodesic<Mesh> g(m);
+  g.add_source(s);
+  EXPECT_THROW(g.propagate(), std::runtime_error);
+  EXPECT_FALSE(g.is_up_to_date());
+  EXPECT_THROW(g.distance(far), std::logic_error);
+  const vertex_descriptor one[] = { s };
+  EXPECT_THROW(g.distance_matrix(one), std::runtime_error);
+
+  const Gmpfr_precision precision(512);
+  const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(m, s));
+  EXPECT_NEAR(mpfr[std::size_t(far)], 96.350655140197304, 1e-12 * 96.35);
+  for(vertex_descriptor v : vertices(m))
+    EXPECT_GE(mpfr[std::size_t(v)], std::sqrt(CGAL::squared_distance(m.point(v), m.point(s))) * (1 - 1e-15)) << v;
+}
+
 // The tolerances are set for double and scale with the precision of FT (the
 // flat test below does not depend on them: no pruning near-tie there).
 TEST(High_precision, tolerances_scale_with_the_precision)

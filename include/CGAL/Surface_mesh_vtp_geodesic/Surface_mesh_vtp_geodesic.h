@@ -45,6 +45,7 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <array>
 #include <chrono>
 #include <functional>
@@ -334,6 +335,12 @@ public:
   ///     \cgalParamDefault{`0.1`}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
+  ///
+  /// \throws std::invalid_argument for a bad parameter value
+  /// \throws std::runtime_error if a distance comes out shorter than the straight line to its source,
+  ///         which no path on the surface is: the mesh needs more precision than `FT` has where the
+  ///         paths run (faces about 1e16 times longer than their neighbours); the object then answers
+  ///         no query until the next `propagate()` succeeds (`is_up_to_date()` is `false`)
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
   {
@@ -349,8 +356,10 @@ public:
     const auto start = std::chrono::steady_clock::now();
     m_statistics = Statistics();
     m_statistics.preprocessing_time_s = m_preprocessing_time_s;
+    m_up_to_date = false;   // until it succeeds
     m_field.reset();
     m_propagation.run(m_request, m_result, m_statistics);
+    check_straight_line_bound(m_result, m_request.sources, m_request.approximation.epsilon);
     m_statistics.unreachable_vertices = unreachable_vertices(m_result);
     if(m_request.record_windows)
       m_field.reset(new Field(m_mesh, m_result, m_request.sources));
@@ -418,6 +427,7 @@ public:
   ///
   /// \throws std::invalid_argument for a source or vertex `add_source()` or `propagate()`
   ///         would refuse, before any field runs
+  /// \throws std::runtime_error where `propagate()` would throw it
   template <class FieldRange, class CGAL_NP_TEMPLATE_PARAMETERS>
   Distance_matrix distance_matrix(const FieldRange& fields, const CGAL_NP_CLASS& np = parameters::default_values()) const
   {
@@ -469,6 +479,7 @@ public:
         w.request.sources = field.sources;
         Statistics s;
         w.propagation.run(w.request, w.result, s);
+        check_straight_line_bound(w.result, w.request.sources, w.request.approximation.epsilon);
         s.unreachable_vertices = unreachable_vertices(w.result);
         Surface_mesh_vtp_geodesics_3::internal::add_statistics(w.statistics, s);
         FT* row = m.distances.data() + k * m.columns;
@@ -519,6 +530,8 @@ public:
   ///          counters of both searches
   /// \throws std::invalid_argument for a vertex or location `add_source()` would refuse, or a
   ///         negative or infinite `epsilon_rel`
+  /// \throws std::runtime_error where `propagate()` would throw it (a distance shorter than the
+  ///         straight line between the points)
   template <class PointP, class PointQ, class CGAL_NP_TEMPLATE_PARAMETERS>
   Point_to_point_result shortest_distance_between(const PointP& p, const PointQ& q,
                                                   const CGAL_NP_CLASS& np = parameters::default_values()) const
@@ -1163,6 +1176,51 @@ private:
     return {{FT(p.x()) * m_mesh.length_scale, FT(p.y()) * m_mesh.length_scale, FT(p.z()) * m_mesh.length_scale}};
   }
 
+  std::array<FT, 3> internal_point(const Point_source& p) const
+  {
+    if(p.is_vertex()) return internal_point(p.vertex);
+    std::array<FT, 3> r{{FT(0), FT(0), FT(0)}};
+    for(int k = 0; k < 3; ++k) {
+      const std::array<FT, 3> c = internal_point(m_mesh.origin[3 * p.face + k]);
+      for(int i = 0; i < 3; ++i) r[i] += p.barycentric[k] * c[i];
+    }
+    return r;
+  }
+
+  // Every distance is the length of a path on the surface, so no shorter than the straight line
+  // to its source (less the approximation's error, and rounding: 1e-12 of the length, and a
+  // thousand ulps of the two points' coordinates, for points a hair apart).  A shorter one betrays
+  // precision FT does not have where the paths run: faces some 1e16 times longer than their
+  // neighbours put the points near their short ends below the resolution of their long edges'
+  // frames (found by fuzzing).  It is reported, not returned.
+  static bool is_below_straight_line(const FT& d, const std::array<FT, 3>& p, const std::array<FT, 3>& q, const FT& epsilon)
+  {
+    FT magnitude = FT(0);
+    for(int i = 0; i < 3; ++i) magnitude = (std::max)(magnitude, (std::max)(CGAL::abs(p[i]), CGAL::abs(q[i])));
+    const FT ulps = FT(1024 * DBL_EPSILON * Surface_mesh_vtp_geodesics_3::internal::relative_precision<FT>());
+    return d < Surface_mesh_vtp_geodesics_3::internal::straight_distance(p, q) * (FT(1) - epsilon) * (FT(1) - FT(1e-12)) -
+                 ulps * magnitude;
+  }
+  [[noreturn]] static void throw_lost_precision()
+  {
+    throw std::runtime_error("Surface_mesh_vtp_geodesic: a distance came out shorter than the straight line to its "
+                             "source: the mesh needs more precision than the number type has (faces about 1e16 times "
+                             "longer than their neighbours where the paths run); use a longer one, such as "
+                             "Simple_cartesian<CGAL::Gmpfr>");
+  }
+  void check_straight_line_bound(const Surface_mesh_vtp_geodesics_3::internal::Propagation_result<FT>& result,
+                                 const std::vector<Point_source>& sources, const FT& epsilon) const
+  {
+    std::vector<std::array<FT, 3> > at;
+    for(const Point_source& s : sources) at.push_back(internal_point(s));
+    for(std::size_t v = 0; v < result.distance.size(); ++v) {
+      const internal_index s = result.nearest_source[v];
+      if(s == Surface_mesh_vtp_geodesics_3::internal::null_index || !(result.distance[v] < Surface_mesh_vtp_geodesics_3::internal::infinity<FT>()))
+        continue;
+      if(is_below_straight_line(result.distance[v], internal_point(internal_index(v)), at[s], epsilon)) throw_lost_precision();
+    }
+  }
+
   // The point-to-point search from s to t; the path from t back to s goes to `path` if given.
   template <class NamedParameters>
   Point_to_point_result point_to_point(const Point_source& s, const Point_source& t, const NamedParameters& np,
@@ -1173,6 +1231,9 @@ private:
     Surface_mesh_vtp_geodesics_3::internal::Point_to_point_search<FT, Geom_traits, decltype(point)> search(m_mesh, m_traits, point);
     Surface_mesh_vtp_geodesics_3::internal::Point_to_point_outcome<FT> o;
     search.run(s, t, approximation, path != nullptr, o);
+    if(o.distance < Surface_mesh_vtp_geodesics_3::internal::infinity<FT>() &&
+       is_below_straight_line(o.distance, internal_point(s), internal_point(t), FT(0)))
+      throw_lost_precision();
     Point_to_point_result r;
     r.distance = user_length(o.distance);
     r.edge_path_bound = user_length(o.edge_path_bound);
