@@ -510,8 +510,8 @@ public:
   /// path traced back in it, the distance from above again; then the exact search from `p`
   /// propagates only the windows with a point `x` where the distance from `p` plus the lower
   /// bound to `q` is within the upper bound, the "thin" region around the shortest path.
-  /// The distance is the one `propagate()` from `p` gives at `q`, bit for bit as long as the
-  /// shortest paths and their windows are the same; far fewer windows are propagated than by
+  /// The distance is the one `propagate()` from `p` gives at `q`, to rounding (tested at 1e-12
+  /// relative; bit for bit in the tool's tests); far fewer windows are propagated than by
   /// `propagate()` with `stop_vertices`.
   ///
   /// The object's own sources and distances are neither used nor changed: the call is
@@ -522,7 +522,7 @@ public:
   ///     \cgalParamDescription{the `epsilon_rel` of the approximate search from `q`: larger makes it
   ///                           cheaper and the exact search wider; `0` makes it an exact search}
   ///     \cgalParamType{`double`, finite and `>= 0`}
-  ///     \cgalParamDefault{`1e-2` (the fastest of 1e-1 to 1e-4 on the data set's meshes)}
+  ///     \cgalParamDefault{`1e-2` (the fastest of 1e-1 to 1e-4 on bunny00.off and a Loop-subdivided armadillo.off)}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
@@ -1178,13 +1178,7 @@ private:
 
   std::array<FT, 3> internal_point(const Point_source& p) const
   {
-    if(p.is_vertex()) return internal_point(p.vertex);
-    std::array<FT, 3> r{{FT(0), FT(0), FT(0)}};
-    for(int k = 0; k < 3; ++k) {
-      const std::array<FT, 3> c = internal_point(m_mesh.origin[3 * p.face + k]);
-      for(int i = 0; i < 3; ++i) r[i] += p.barycentric[k] * c[i];
-    }
-    return r;
+    return Surface_mesh_vtp_geodesics_3::internal::point_of(m_mesh, [this](internal_index v) { return internal_point(v); }, p);
   }
 
   // Every distance is the length of a path on the surface, so no shorter than the straight line

@@ -80,6 +80,26 @@ FT straight_distance(const Internal_point<FT>& p, const Internal_point<FT>& q)
   return m * CGAL::sqrt(x * x + y * y + z * z);
 }
 
+// The point at barycentric coordinates b in face f, `point(v)` giving the vertices' (internal units).
+template <class FT, class VertexPoint>
+Internal_point<FT> point_in_face(const Compact_triangle_mesh<FT>& mesh, const VertexPoint& point, Index f,
+                                 const std::array<FT, 3>& b)
+{
+  Internal_point<FT> r{{FT(0), FT(0), FT(0)}};
+  for(int k = 0; k < 3; ++k) {
+    const Internal_point<FT> c = point(mesh.origin[3 * f + k]);
+    for(int i = 0; i < 3; ++i) r[i] += b[k] * c[i];
+  }
+  return r;
+}
+
+// The point of p, a vertex or a point of a face.
+template <class FT, class VertexPoint>
+Internal_point<FT> point_of(const Compact_triangle_mesh<FT>& mesh, const VertexPoint& point, const Point_source<FT>& p)
+{
+  return p.is_vertex() ? point(p.vertex) : point_in_face(mesh, point, p.face, p.barycentric);
+}
+
 // `point(v)` gives the point of internal vertex v in internal units.
 template <class FT, class Traits, class VertexPoint>
 class Point_to_point_search
@@ -186,27 +206,13 @@ private:
     return Field(m_mesh, result, sources).distance(p.face, p.barycentric);
   }
 
-  Point point_of(const Point_source<FT>& p) const
-  {
-    if(p.is_vertex()) return m_point(p.vertex);
-    return point_in_face(p.face, p.barycentric);
-  }
-
-  Point point_in_face(Index f, const std::array<FT, 3>& b) const
-  {
-    Point r{{FT(0), FT(0), FT(0)}};
-    for(int k = 0; k < 3; ++k) {
-      const Point c = m_point(m_mesh.origin[3 * f + k]);
-      for(int i = 0; i < 3; ++i) r[i] += b[k] * c[i];
-    }
-    return r;
-  }
+  Point point_of(const Point_source<FT>& p) const { return internal::point_of(m_mesh, m_point, p); }
 
   Point point_of(const Event& e) const
   {
     switch(e.kind) {
     case Event::Kind::vertex: return m_point(e.vertex);
-    case Event::Kind::source_in_face: return point_in_face(e.face, e.barycentric);
+    case Event::Kind::source_in_face: return point_in_face(m_mesh, m_point, e.face, e.barycentric);
     default: break;
     }
     const Point a = m_point(m_mesh.origin[e.halfedge]), b = m_point(m_mesh.origin[next_halfedge(e.halfedge)]);
