@@ -173,20 +173,10 @@ public:
       out.distance = distance_at(m_from_s, request.sources, t);
       if(out.distance <= bound) break;
     }
-    if(!(out.distance < inf)) {   // cannot be: the edge path joins them
-      out.distance = inf;
-      return;
-    }
-    if(with_path) {
+    if(with_path && out.distance < inf) {   // finite: the edge path joins them
       const Field field(m_mesh, m_from_s, request.sources);
       trace(field, t, out.path);
     }
-  }
-
-  std::size_t memory_bytes() const
-  {
-    return m_propagation.memory_bytes() + m_from_s.windows.memory_bytes() +
-           m_from_s.distance.capacity() * (2 * sizeof(FT) + sizeof(Index));
   }
 
 private:
