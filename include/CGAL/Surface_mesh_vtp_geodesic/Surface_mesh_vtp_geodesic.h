@@ -22,7 +22,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Shortest_path_backtracing.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Vertex_sorted_propagation.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Window_propagation.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -972,7 +972,7 @@ private:
   typedef Surface_mesh_vtp_geodesics_3::internal::Index internal_index;
   typedef Surface_mesh_vtp_geodesics_3::internal::Point_source<FT> Point_source;
   typedef Surface_mesh_vtp_geodesics_3::internal::Compact_triangle_mesh<FT> Mesh;
-  typedef Surface_mesh_vtp_geodesics_3::internal::Vertex_sorted_propagation<FT, Geom_traits> Propagation;
+  typedef Surface_mesh_vtp_geodesics_3::internal::Window_propagation<FT, Geom_traits> Propagation;
   typedef Surface_mesh_vtp_geodesics_3::internal::Propagation_request<FT> Propagation_request;
   typedef Surface_mesh_vtp_geodesics_3::internal::Surface_distance_field<FT> Field;
   typedef Surface_mesh_vtp_geodesics_3::internal::Path_event<FT> Path_event;

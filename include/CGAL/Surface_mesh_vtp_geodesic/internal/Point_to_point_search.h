@@ -38,7 +38,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Shortest_path_backtracing.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Surface_distance_field.h>
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Vertex_sorted_propagation.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Window_propagation.h>
 
 #include <CGAL/number_type_basic.h>
 #include <CGAL/number_utils.h>
@@ -105,7 +105,7 @@ template <class FT, class Traits, class VertexPoint>
 class Point_to_point_search
 {
   typedef Compact_triangle_mesh<FT> Mesh;
-  typedef Vertex_sorted_propagation<FT, Traits> Propagation;
+  typedef Window_propagation<FT, Traits> Propagation;
   typedef Surface_distance_field<FT> Field;
   typedef Path_event<FT> Event;
   typedef Internal_point<FT> Point;

@@ -28,8 +28,8 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Propagation_request.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Vertex_sorted_propagation.h>
 #include <CGAL/number_type_basic.h>   // CGAL::sqrt and to_double of the basic number types
 #include <CGAL/number_utils.h>
 

@@ -10,6 +10,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -49,7 +50,7 @@ struct Window
   FT k0, k1;
   FT error;
   // exact0 and exact1, then what the rays crossed (a shortest path crosses
-  // an edge at most once, see Vertex_sorted_propagation::emit_part): one word.
+  // an edge at most once, see Window_propagation::emit_part): one word.
   std::uint32_t exact0 : 1, exact1 : 1;
   std::uint32_t pivot_at_origin : 1;   // the end of the window's halfedge that `turns` goes round
   std::uint32_t turns : 8;             // edges crossed in a row round one vertex (0: none yet), saturating
@@ -64,6 +65,15 @@ struct Window
   FT distance_at_b0() const { return sigma + d0; }
   FT distance_at_b1() const { return sigma + d1; }
 };
+
+// The smallest distance on the interval of w (at the foot of its
+// pseudo-source, or at an end): distances only grow along its rays, so
+// nothing it reaches is nearer.
+template <class FT>
+FT nearest_distance(const Window<FT>& w)
+{
+  return (w.px >= w.b0 && w.px <= w.b1) ? w.sigma - w.py : (std::min)(w.distance_at_b0(), w.distance_at_b1());
+}
 
 // A window list: the head and tail of an intrusive list in the arena.
 struct Window_list

@@ -114,11 +114,6 @@ private:
   static FT distance_at_x(const Window& w, const FT& x)
   { return w.sigma + CGAL::sqrt(square(x - w.px) + w.py * w.py); }
 
-  static FT nearest_distance(const Window& w)
-  {
-    return (w.px >= w.b0 && w.px <= w.b1) ? w.sigma - w.py : (std::min)(w.distance_at_b0(), w.distance_at_b1());
-  }
-
   // sigma' = 0: the pseudo-source at distance D0 from q0 and D1 from q1.
   static Point point_with_zero_sigma(const FT& q0, const FT& l, const FT& D0, const FT& D1)
   {

@@ -2,8 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s) : The Surface_mesh_vtp_geodesic developers
 //
-// Vertex-sorted triangle-oriented wavefront propagation (Qin et al. 2016,
-// Algorithm 1 and Section 5).
+// The propagation engine: vertex-oriented triangle propagation (Qin et al.
+// 2016, Algorithm 1 and Section 5), with the rule sets and wavefront
+// managements of pruning_rules.h.  It reads the preprocessed mesh
+// (Compact_triangle_mesh.h), changes only its Propagation_state.h (the
+// wavefront in Wavefront.h), and writes a Propagation_result
+// (Propagation_request.h).
 //
 // The traversed area R is a set of visited faces.  Windows wait on halfedges
 // of the wavefront ("pending", directed into a face not yet visited) until a
@@ -18,18 +22,19 @@
 // border, and a pseudo-source (border, saddle or non-manifold vertex) emits
 // windows again whenever its distance improves after it emitted.
 
-#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_VERTEX_SORTED_PROPAGATION_H
-#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_VERTEX_SORTED_PROPAGATION_H
+#ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_WINDOW_PROPAGATION_H
+#define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_WINDOW_PROPAGATION_H
 
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/Statistics.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Compact_triangle_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Edge_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Goal_bound.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Propagation_request.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Propagation_state.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_one_split.h>
@@ -45,11 +50,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cstdint>
-#include <deque>
-#include <functional>
-#include <limits>
-#include <queue>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -57,33 +57,8 @@ namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 namespace internal {
 
-// What one propagation is asked for.
-template <class FT>
-struct Propagation_request
-{
-  std::vector<Point_source<FT> > sources;
-  FT maximum_distance = internal::infinity<FT>();
-  std::vector<Index> stop_vertices;   // stop once these are final; empty: run to the end
-  bool record_windows = true;         // keep what surface queries need
-  Merging_tolerance<FT> approximation;   // epsilon 0: exact
-  const Goal_bound<FT>* goal = nullptr;   // a search towards one point: drop what cannot reach it in time
-};
-
-// What it gives: every finite distance is exact, and no distance above
-// `exact_bound` is finite (the radius of a bounded propagation, or the
-// wavefront where a targeted one stopped; +infinity for a complete one).
-template <class FT>
-struct Propagation_result
-{
-  std::vector<FT> distance;
-  std::vector<Index> nearest_source;   // position in the request's sources
-  std::vector<FT> error_bound;         // how far below the true distance each may be (0 when exact)
-  FT exact_bound = internal::infinity<FT>();
-  Recorded_windows<FT> windows;        // empty unless requested
-};
-
 template <class FT, class Traits>
-class Vertex_sorted_propagation
+class Window_propagation
 {
   typedef typename Traits::Pruning_rules Rules;   // compile-time switches, see pruning_rules.h
   typedef typename Traits::Secondary_merge Secondary_merge;
@@ -101,7 +76,7 @@ class Vertex_sorted_propagation
   enum class Pencil { none, rays, along_line };
 
 public:
-  Vertex_sorted_propagation(const Mesh& mesh, const Traits& traits)
+  Window_propagation(const Mesh& mesh, const Traits& traits)
     : m_mesh(mesh),
       m_relative_length_tolerance(FT(traits.relative_window_length_tolerance())),
       m_relative_proximity_tolerance(FT(traits.relative_vertex_proximity_tolerance())),
@@ -110,6 +85,16 @@ public:
   {}
 
   static FT infinity() { return internal::infinity<FT>(); }
+
+  // The edges a ray may cross: those of two faces (a shortest path crosses
+  // each at most once), or no limit where the counter saturates first.
+  static std::uint32_t max_hops(const Mesh& mesh)
+  {
+    std::size_t edges_of_two_faces = 0;
+    for(Index o : mesh.opposite_halfedge) edges_of_two_faces += o != null_index ? 1 : 0;
+    edges_of_two_faces /= 2;
+    return edges_of_two_faces < Window::max_hops ? std::uint32_t(edges_of_two_faces) : Window::max_hops + 1u;
+  }
 
   // Rule 2 checks a new window against the last kept one (the paper) and
   // against this many before it.  Measured on bunny00.off: 0 gives 2.9M
@@ -136,39 +121,17 @@ public:
     m_record = request.record_windows ? &result.windows : nullptr;
     if(m_record) m_record->reset(nh);
     else result.windows.reset(0);
-    m_popped.assign(nv, 0);
-    m_emits.assign(nv, 0);
-    m_emitted_sigma.assign(nv, infinity());
-    m_visited.assign(nh / 3, 0);
-    m_visit_epoch.assign(nh / 3, 0);
-    m_epoch = 0;
-    m_pending.assign(nh, Window_list());
-    m_pending_count = 0;
-    m_is_listed_pending.assign(nh, 0);
-    m_pending_halfedges.clear();
-    m_arena.clear();
-    m_queue = Vertex_queue();
-    m_face_queue = Vertex_queue();
-    m_geodesic_update.clear();
-    m_emissions.clear();
-    if(Rules::one_angle_one_split) m_occupants.assign(nh, Apex_occupant<FT>());
-    m_along_line.clear();
-    std::size_t edges_of_two_faces = 0;
-    for(Index o : m_mesh.opposite_halfedge) edges_of_two_faces += o != null_index ? 1 : 0;
-    edges_of_two_faces /= 2;
-    m_max_hops = edges_of_two_faces < Window::max_hops ? std::uint32_t(edges_of_two_faces) : Window::max_hops + 1u;
-    if(Rules::edge_trimming) m_edge_windows.reset(nh);
-    m_is_target.assign(nv, 0);
-    m_targets_left = 0;
+    m_state.reset(nv, nh, Rules::one_angle_one_split, Rules::edge_trimming);
+    m_max_hops = max_hops(m_mesh);   // the mesh may have been rebuilt since the construction
     for(Index t : request.stop_vertices)
-      if(!m_is_target[t]) { m_is_target[t] = 1; ++m_targets_left; }
-    const bool targeted = m_targets_left > 0;
+      if(!m_state.is_target[t]) { m_state.is_target[t] = 1; ++m_state.targets_left; }
+    const bool targeted = m_state.targets_left > 0;
 
     for(std::size_t i = 0; i < request.sources.size(); ++i) {
       const Point_source<FT>& s = request.sources[i];
       const Index label = static_cast<Index>(i);
       if(s.is_vertex()) {
-        m_emits[s.vertex] = 1;
+        m_state.emits[s.vertex] = 1;
         update_distance(s.vertex, FT(0), label, FT(0));
       } else {
         for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, FT(0), label, FT(0)); });
@@ -178,7 +141,7 @@ public:
     std::size_t pops_until_check = 0;
     // After each pop: stop if the targets are final (checked every so often).
     auto stop_now = [&]() {
-      if(!targeted || m_targets_left != 0 || pops_until_check-- != 0) return false;
+      if(!targeted || m_state.targets_left != 0 || pops_until_check-- != 0) return false;
       std::size_t cost = 0;
       const FT bound = wavefront_lower_bound(cost);
       if(targets_are_final(request.stop_vertices, bound)) { stop_at(bound, result); return true; }
@@ -188,31 +151,26 @@ public:
     if(Management::face_sorted) {
       // FTP: the sources' 1-rings form the first traversed area, then one face at a time.
       for(std::size_t i = 0; i < request.sources.size(); ++i)
-        if(request.sources[i].is_vertex() && !m_popped[request.sources[i].vertex]) pop_vertex(request.sources[i].vertex);
+        if(request.sources[i].is_vertex() && !m_state.popped[request.sources[i].vertex]) pop_vertex(request.sources[i].vertex);
     }
     for(;;) {
+      Index next;
       if(Management::face_sorted) {
-        while(!m_face_queue.empty()) {
-          const std::pair<FT, Index> top = m_face_queue.top();
-          m_face_queue.pop();
-          if(m_visited[top.second]) continue;
-          ++m_epoch;
-          visit_face(top.second);
+        while(m_state.wavefront.pop_face(next, [&](const FT&, Index f) { return m_state.visited[f] != 0; })) {
+          ++m_state.epoch;
+          visit_face(next);
           geodesic_update();
           settle_edge_windows();
           if(stop_now()) return;
         }
       } else {
-        while(!m_queue.empty()) {
-          const std::pair<FT, Index> top = m_queue.top();
-          m_queue.pop();
-          if(m_popped[top.second] || top.first > result.distance[top.second]) continue;
-          pop_vertex(top.second);
+        while(m_state.wavefront.pop_vertex(next, outdated_vertex())) {
+          pop_vertex(next);
           settle_edge_windows();
           if(stop_now()) return;
         }
       }
-      if(m_pending_count == 0) break;
+      if(m_state.wavefront.waiting_lists() == 0) break;
       visit_faces_with_pending_windows();
     }
     finish();
@@ -221,16 +179,8 @@ public:
   // Bytes held between propagations (the vectors keep their capacity).
   std::size_t memory_bytes() const
   {
-    const std::size_t per_vertex = m_popped.capacity() + m_emits.capacity() + m_is_target.capacity() +
-                                   m_emitted_sigma.capacity() * sizeof(FT);
-    const std::size_t per_face = m_visited.capacity() + m_visit_epoch.capacity() * sizeof(std::size_t);
-    const std::size_t per_halfedge = m_pending.capacity() * sizeof(Window_list) + m_is_listed_pending.capacity() +
-                                     m_pending_halfedges.capacity() * sizeof(Index);
-    std::size_t per_edge = m_occupants.capacity() * sizeof(Apex_occupant<FT>) + m_edge_windows.memory_bytes();
-    for(const auto& e : m_along_line) per_edge += sizeof(e) + e.second.capacity() * sizeof(Window);
-    return per_vertex + per_face + per_halfedge + per_edge + m_arena.memory_bytes() +
-           m_output.capacity() * sizeof(Window) + m_apex.capacity() * sizeof(Apex_visibility<FT>) +
-           m_barrier.capacity() * sizeof(std::pair<bool, FT>);
+    return m_state.memory_bytes() + m_output.capacity() * sizeof(Window) +
+           m_apex.capacity() * sizeof(Apex_visibility<FT>) + m_barrier.capacity() * sizeof(std::pair<bool, FT>);
   }
 
 private:
@@ -244,17 +194,17 @@ private:
     dv = d;
     (*m_nearest_source)[v] = source;
     (*m_error)[v] = error;
-    if(!m_popped[v]) m_queue.push(std::make_pair(d, v));
-    else if(m_mesh.is_pseudo_source[v] || m_emits[v]) m_emissions.push_back(v);
+    if(!m_state.popped[v]) m_state.wavefront.push_vertex(d, v);
+    else if(m_mesh.is_pseudo_source[v] || m_state.emits[v]) m_state.emissions.push_back(v);
   }
 
   void pop_vertex(Index v)
   {
     mark_popped(v);
-    ++m_epoch;
+    ++m_state.epoch;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c)
       visit_face(face_of(m_mesh.corners[c]));
-    if(m_mesh.is_pseudo_source[v] || m_emits[v]) m_emissions.push_back(v);
+    if(m_mesh.is_pseudo_source[v] || m_state.emits[v]) m_state.emissions.push_back(v);
     geodesic_update();
   }
 
@@ -262,55 +212,47 @@ private:
   // distance improves (and now, if it was popped already).
   void emit_also_from(Index v)
   {
-    if(m_emits[v] || m_mesh.is_pseudo_source[v]) return;
-    m_emits[v] = 1;
-    if(m_popped[v] && (*m_distance)[v] < infinity()) m_emissions.push_back(v);
+    if(m_state.emits[v] || m_mesh.is_pseudo_source[v]) return;
+    m_state.emits[v] = 1;
+    if(m_state.popped[v] && (*m_distance)[v] < infinity()) m_state.emissions.push_back(v);
   }
 
   void mark_popped(Index v)
   {
-    m_popped[v] = 1;
-    if(m_is_target[v]) --m_targets_left;
+    m_state.popped[v] = 1;
+    if(m_state.is_target[v]) --m_state.targets_left;
     ++m_stats->vertices_popped;
   }
 
   void finish()
   {
-    m_stats->peak_live_windows = (std::max)(m_stats->peak_live_windows, m_arena.peak_live());
+    m_stats->peak_live_windows = (std::max)(m_stats->peak_live_windows, m_state.arena.peak_live());
     if(m_record) m_stats->recorded_windows = m_record->size();
   }
 
   // ------------------------------------------------------------------
   // Stopping at targets
 
-  // No distance found from now on can be below this: every future window
-  // descends from a pending one (distances grow along rays), or comes from a
-  // vertex still in the queue.  Between pops nothing else is alive.
+  // A queued vertex already popped, or queued at a distance improved since.
+  auto outdated_vertex() const
+  {
+    return [this](const FT& d, Index v) { return m_state.popped[v] != 0 || d > (*m_distance)[v]; };
+  }
+
+  // No distance found from now on is below this (see Wavefront::lower_bound).
   FT wavefront_lower_bound(std::size_t& cost)
   {
-    while(!m_queue.empty() && (m_popped[m_queue.top().second] || m_queue.top().first > (*m_distance)[m_queue.top().second]))
-      m_queue.pop();   // outdated entries
-    FT bound = m_queue.empty() ? infinity() : m_queue.top().first;
-    std::size_t kept = 0;
-    for(Index h : m_pending_halfedges) {
-      if(m_pending[h].empty()) { m_is_listed_pending[h] = 0; continue; }
-      m_pending_halfedges[kept++] = h;
-      for(Index i = m_pending[h].head; i != null_index; i = m_arena[i].next, ++cost)
-        bound = (std::min)(bound, nearest_distance(m_arena[i]));
-    }
-    cost += m_pending_halfedges.size();
-    m_pending_halfedges.resize(kept);
-    return bound;
+    return m_state.wavefront.lower_bound(m_state.arena, outdated_vertex(), cost);
   }
 
   // Edge trimming: the propagated windows of the edges that no distance to
   // come can beat are reduced to their intervals (every so often, between pops).
   void settle_edge_windows()
   {
-    if(!Rules::edge_trimming || !m_edge_windows.wants_settling()) return;
+    if(!Rules::edge_trimming || !m_state.edge_windows.wants_settling()) return;
     std::size_t cost = 0;
     const FT bound = wavefront_lower_bound(cost);
-    m_edge_windows.settle(bound, m_arena, m_margin);
+    m_state.edge_windows.settle(bound, m_state.arena, m_margin);
   }
 
   bool targets_are_final(const std::vector<Index>& targets, const FT& bound) const
@@ -330,53 +272,44 @@ private:
 
   void visit_face(Index f)
   {
-    if(m_visited[f]) return;
-    m_visited[f] = 1;
-    m_visit_epoch[f] = m_epoch;
+    if(m_state.visited[f]) return;
+    m_state.visited[f] = 1;
+    m_state.visit_epoch[f] = m_state.epoch;
     if(Management::face_sorted) {
       // FTP pops no vertex: a vertex counts as popped, and a pseudo-source
       // emits, once a face of its joins the traversed area.
       for(Index h = 3 * f; h < 3 * f + 3; ++h) {
         const Index v = m_mesh.origin[h];
-        if(m_popped[v]) continue;
+        if(m_state.popped[v]) continue;
         mark_popped(v);
-        if((m_mesh.is_pseudo_source[v] || m_emits[v]) && (*m_distance)[v] < infinity()) m_emissions.push_back(v);
+        if((m_mesh.is_pseudo_source[v] || m_state.emits[v]) && (*m_distance)[v] < infinity()) m_state.emissions.push_back(v);
       }
     }
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
-      if(m_pending[h].empty()) continue;
-      m_geodesic_update.push_back(std::make_pair(h, m_pending[h]));
-      m_pending[h] = Window_list();
-      --m_pending_count;
+      const Window_list waiting = m_state.wavefront.take(h);
+      if(!waiting.empty()) m_state.geodesic_update.push_back(std::make_pair(h, waiting));
     }
   }
 
   // A safety net: windows waiting in front of a face none of whose vertices
-  // was ever reached.  Visiting the face lets them go on.
-  // In halfedge order, as a scan of all would; but only the listed ones: a
-  // search towards a goal gets here often, with few windows left.
+  // was ever reached.  Visiting the face lets them go on (all of them: the
+  // outer loop always progresses).
   void visit_faces_with_pending_windows()
   {
-    std::sort(m_pending_halfedges.begin(), m_pending_halfedges.end());
-    for(Index h : m_pending_halfedges) {
-      m_is_listed_pending[h] = 0;
-      if(!m_pending[h].empty()) visit_face(face_of(h));
-    }
-    m_pending_halfedges.clear();
-    m_pending_count = 0;   // all moved on: the outer loop always progresses
+    m_state.wavefront.take_every_list([this](Index h) { visit_face(face_of(h)); });
     geodesic_update();
   }
 
   void geodesic_update()
   {
     for(;;) {
-      if(!m_emissions.empty()) {
-        const Index v = m_emissions.back();
-        m_emissions.pop_back();
+      if(!m_state.emissions.empty()) {
+        const Index v = m_state.emissions.back();
+        m_state.emissions.pop_back();
         emit_pseudo_source_windows(v);
-      } else if(!m_geodesic_update.empty()) {
-        const std::pair<Index, Window_list> e = m_geodesic_update.front();
-        m_geodesic_update.pop_front();
+      } else if(!m_state.geodesic_update.empty()) {
+        const std::pair<Index, Window_list> e = m_state.geodesic_update.front();
+        m_state.geodesic_update.pop_front();
         propagate_list(e.first, e.second);
       } else {
         break;
@@ -401,9 +334,9 @@ private:
     // Again only if its distance improved by more than rounding: the windows
     // of a sub-rounding improvement would tie with those already sent (and
     // be kept beside them: pruning needs a strict win).
-    if(!(sigma < m_emitted_sigma[v] * (FT(1) - m_rounding))) return;
-    m_emitted_sigma[v] = sigma;
-    m_secondary = false;   // new windows go first in a waiting list (Section 5.2)
+    if(!(sigma < m_state.emitted_sigma[v] * (FT(1) - m_rounding))) return;
+    m_state.emitted_sigma[v] = sigma;
+    m_state.secondary = false;   // new windows go first in a waiting list (Section 5.2)
     ++m_stats->pseudo_source_emissions;
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index hv = m_mesh.corners[c];       // v -> a
@@ -452,7 +385,7 @@ private:
   // the full range, which only the pointwise tests use.
   void emit_point_source_windows(Index f, const std::array<FT, 3>& b, const FT& sigma, Index source, const FT& error)
   {
-    m_secondary = false;
+    m_state.secondary = false;
     const FT longest = (std::max)((std::max)(m_mesh.length[3 * f], m_mesh.length[3 * f + 1]), m_mesh.length[3 * f + 2]);
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
       FT x, y;
@@ -493,10 +426,10 @@ private:
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const Index vc = m_mesh.origin[hp];
     const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
-    m_secondary = m_visit_epoch[face_of(h)] != m_epoch;
+    m_state.secondary = m_state.visit_epoch[face_of(h)] != m_state.epoch;
     if(Rules::edge_trimming) drop_removed_windows(list);
     if(m_record)
-      for(Index i = list.head; i != null_index; i = m_arena[i].next) m_record->add(h, m_arena[i]);
+      for(Index i = list.head; i != null_index; i = m_state.arena[i].next) m_record->add(h, m_state.arena[i]);
     // Merged after recording: paths are traced through the windows as they
     // were before the merge (Surazhsky et al. 2005, Section 4.3).
     if(m_approximation.active()) merge_adjacent_windows(list);
@@ -505,8 +438,8 @@ private:
     m_visibility.clear();
     FT best = infinity(), separating_point = FT(0), best_error = FT(0);
     Index best_source = null_index;
-    for(Index i = list.head; i != null_index; i = m_arena[i].next) {
-      const Window& w = m_arena[i];
+    for(Index i = list.head; i != null_index; i = m_state.arena[i].next) {
+      const Window& w = m_state.arena[i];
       if(!(w.py < FT(0)) || !(L > FT(0))) {
         // A pencil lying along its edge (a source on the edge's line, as
         // next to zero-area faces) sends no ray into the face, but still
@@ -530,13 +463,13 @@ private:
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
       if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; best_error = w.error; }
-      if(Rules::one_angle_one_split) m_occupants[h].occupy(a);
+      if(Rules::one_angle_one_split) m_state.occupants[h].occupy(a);
     }
     update_distance(vc, best, best_source, best_error);
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
     if(Rules::one_angle_one_split)
-      for(const Apex_visibility<FT>& a : m_apex) m_barrier.push_back(m_occupants[h].barrier(a, m_margin));
+      for(const Apex_visibility<FT>& a : m_apex) m_barrier.push_back(m_state.occupants[h].barrier(a, m_margin));
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
@@ -547,7 +480,7 @@ private:
       std::size_t k = 0;
       for(const std::pair<Index, Pencil>& e : m_visibility) {
         if(e.second == Pencil::none) continue;
-        const Window& w = m_arena[e.first];
+        const Window& w = m_state.arena[e.first];
         if(e.second == Pencil::along_line) {
           // The output edge is the segment [0, cx] (left) or [cx, L] (right) of the line.
           const FT lo = left ? (std::min)(FT(0), cx) : (std::min)(cx, L);
@@ -583,18 +516,18 @@ private:
     m_apex.clear();
     m_barrier.clear();
     if(Rules::edge_trimming) leave_to_edge(list);
-    else m_arena.release_list(list);
+    else m_state.arena.release_list(list);
   }
 
   // Edge trimming: windows removed by a later, shorter one while they waited.
   void drop_removed_windows(Window_list& list)
   {
     for(Index i = list.head; i != null_index;) {
-      const Index next = m_arena[i].next;
-      if(m_edge_windows.is_removed(i)) {
-        m_arena.unlink(list, i);
-        m_edge_windows.after_propagation(i);
-        m_arena.release(i);
+      const Index next = m_state.arena[i].next;
+      if(m_state.edge_windows.is_removed(i)) {
+        m_state.arena.unlink(list, i);
+        m_state.edge_windows.after_propagation(i);
+        m_state.arena.release(i);
       }
       i = next;
     }
@@ -603,7 +536,7 @@ private:
   // Edge trimming: propagated windows stay on their edge to trim later ones.
   void leave_to_edge(Window_list& list)
   {
-    for(Index i = list.head; i != null_index; i = m_arena[i].next) m_edge_windows.after_propagation(i);
+    for(Index i = list.head; i != null_index; i = m_state.arena[i].next) m_state.edge_windows.after_propagation(i);
     list = Window_list();
   }
 
@@ -613,16 +546,16 @@ private:
   {
     const Window_merging<FT> merging(m_approximation);
     for(Index i = list.head; i != null_index;) {
-      const Index j = m_arena[i].next;
+      const Index j = m_state.arena[i].next;
       if(j == null_index) break;
-      const std::uint32_t hops = (std::min)(m_arena[i].hops, m_arena[j].hops);
-      if(merging.merge(m_arena[i], m_arena[j])) {
+      const std::uint32_t hops = (std::min)(m_state.arena[i].hops, m_state.arena[j].hops);
+      if(merging.merge(m_state.arena[i], m_state.arena[j])) {
         // The merged pencil's rays are new: what the old rays crossed does
         // not bound them (see emit_part), only the fewer hops of the two.
-        m_arena[i].turns = 0;
-        m_arena[i].hops = hops;
-        m_arena.unlink(list, j);
-        m_arena.release(j);
+        m_state.arena[i].turns = 0;
+        m_state.arena[i].hops = hops;
+        m_state.arena.unlink(list, j);
+        m_state.arena.release(j);
         ++m_stats->merged_windows;
       } else {
         i = j;
@@ -694,7 +627,7 @@ private:
   {
     const Output_frame& o = m_frame;
     ++m_stats->windows_propagated;
-    if(m_secondary) ++m_stats->secondary_propagations;
+    if(m_state.secondary) ++m_stats->secondary_propagations;
     Window n;
     // A shortest path crosses an edge at most once (the segment of the edge
     // between two crossings is shorter), so rays that went once round the
@@ -771,7 +704,7 @@ private:
   // kept by halfedge only when there is one.
   bool is_repeated_along_line(const Window& c, Index target)
   {
-    std::vector<Window>& before = m_along_line[target];
+    std::vector<Window>& before = m_state.along_line[target];
     for(const Window& b : before) {
       if(b.b0 > c.b0 || b.b1 < c.b1) continue;
       // Both distance functions are convex, with one minimum each (at px):
@@ -791,7 +724,7 @@ private:
   bool survives_trimming(Window& n, Index target)
   {
     std::size_t& trimmed = m_stats->pruned_edge_trimming;
-    if(!m_edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.length[target], m_arena, m_margin, trimmed))
+    if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.length[target], m_state.arena, m_margin, trimmed))
       return false;
     for(std::size_t k = 0; k < m_output.size();) {
       const FT b0 = m_output[k].b0, b1 = m_output[k].b1, n0 = n.b0, n1 = n.b1;
@@ -816,13 +749,7 @@ private:
     return !(width > min_length) && !(width * CGAL::abs(w.py) > m_relative_length_tolerance * w.d0 * w.d1);
   }
 
-  // Distances only grow along a window's rays: one whose nearest point is
-  // beyond the radius reaches nothing within it.
-  static FT nearest_distance(const Window& w)
-  {
-    return (w.px >= w.b0 && w.px <= w.b1) ? w.sigma - w.py : (std::min)(w.distance_at_b0(), w.distance_at_b1());
-  }
-
+  // One whose nearest point is beyond the radius reaches nothing within it.
   bool is_beyond_maximum_distance(const Window& w) const { return nearest_distance(w) > m_maximum_distance; }
 
   // A search towards one point: w, on halfedge h, carries no path that reaches it in time.
@@ -877,26 +804,21 @@ private:
     if(m_output.empty()) return;
     Window_list incoming;
     for(const Window& w : m_output) {
-      m_arena.push_back(incoming, w);
+      m_state.arena.push_back(incoming, w);
       if(Rules::edge_trimming)
-        m_edge_windows.add(incoming.tail, w, target, m_mesh.opposite_halfedge[target], m_mesh.length[target]);
+        m_state.edge_windows.add(incoming.tail, w, target, m_mesh.opposite_halfedge[target], m_mesh.length[target]);
     }
     m_output.clear();
 
-    if(m_visited[face_of(target)]) {
+    if(m_state.visited[face_of(target)]) {
       // Inside the traversed area: move on independently.
-      m_geodesic_update.push_back(std::make_pair(target, incoming));
+      m_state.geodesic_update.push_back(std::make_pair(target, incoming));
       return;
     }
     if(Management::face_sorted) push_face(target, incoming);
-    Window_list& waiting = m_pending[target];
-    if(waiting.empty()) {
-      waiting = incoming;
-      ++m_pending_count;
-      if(!m_is_listed_pending[target]) { m_is_listed_pending[target] = 1; m_pending_halfedges.push_back(target); }
-      return;
-    }
-    if(Secondary_merge::order_preserving && m_secondary) insert_in_order(waiting, incoming);
+    Window_list& waiting = m_state.wavefront.waiting(target);
+    if(waiting.empty()) { m_state.wavefront.start_waiting(target, incoming); return; }
+    if(Secondary_merge::order_preserving && m_state.secondary) insert_in_order(waiting, incoming);
     else if(side == Side::left) { merge(incoming, waiting); waiting = incoming; }
     else merge(waiting, incoming);
   }
@@ -906,22 +828,22 @@ private:
   // the two lists (exhaustive).
   void merge(Window_list& l, Window_list& r)
   {
-    if(!Rules::rules_2_3) { m_arena.splice_back(l, r); return; }
+    if(!Rules::rules_2_3) { m_state.arena.splice_back(l, r); return; }
     if(Rules::exhaustive) { merge_checking_all_pairs(l, r); return; }
     Index i = l.tail, j = r.head;
     while(i != null_index && j != null_index) {
-      const Pair_outcome o = check_pair(m_arena[i], m_arena[j]);
+      const Pair_outcome o = check_pair(m_state.arena[i], m_state.arena[j]);
       if(o == Pair_outcome::keep_both) break;
       ++m_stats->pruned_rule_3;
       if(o == Pair_outcome::second_removed) {
-        const Index n = m_arena[j].next;
-        m_arena.unlink(r, j); m_arena.release(j); j = n;
+        const Index n = m_state.arena[j].next;
+        m_state.arena.unlink(r, j); m_state.arena.release(j); j = n;
       } else {
-        const Index p = m_arena[i].prev;
-        m_arena.unlink(l, i); m_arena.release(i); i = p;
+        const Index p = m_state.arena[i].prev;
+        m_state.arena.unlink(l, i); m_state.arena.release(i); i = p;
       }
     }
-    m_arena.splice_back(l, r);
+    m_state.arena.splice_back(l, r);
   }
 
   // FTP's priority of the face of h: the distance from the source to its
@@ -931,11 +853,11 @@ private:
   {
     const FT cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
     FT key = infinity();
-    for(Index i = incoming.head; i != null_index; i = m_arena[i].next) {
-      const Window& w = m_arena[i];
+    for(Index i = incoming.head; i != null_index; i = m_state.arena[i].next) {
+      const Window& w = m_state.arena[i];
       key = (std::min)(key, w.py < FT(0) && cy >= FT(0) ? apex_visibility(w, cx, cy).distance : nearest_distance(w));
     }
-    m_face_queue.push(std::make_pair(key, face_of(h)));
+    m_state.wavefront.push_face(key, face_of(h));
   }
 
   // The order-preserving secondary merger: each window of `incoming` goes
@@ -944,16 +866,16 @@ private:
   void insert_in_order(Window_list& l, Window_list& incoming)
   {
     for(Index j = incoming.head; j != null_index;) {
-      const Index next_j = m_arena[j].next;
+      const Index next_j = m_state.arena[j].next;
       Index i = l.head;
-      while(i != null_index && m_arena[i].b0 < m_arena[j].b0) i = m_arena[i].next;
-      if(i == null_index) { m_arena.link_back(l, j); }
+      while(i != null_index && m_state.arena[i].b0 < m_state.arena[j].b0) i = m_state.arena[i].next;
+      if(i == null_index) { m_state.arena.link_back(l, j); }
       else {
-        Window& w = m_arena[j];
+        Window& w = m_state.arena[j];
         w.next = i;
-        w.prev = m_arena[i].prev;
-        if(w.prev == null_index) l.head = j; else m_arena[w.prev].next = j;
-        m_arena[i].prev = j;
+        w.prev = m_state.arena[i].prev;
+        if(w.prev == null_index) l.head = j; else m_state.arena[w.prev].next = j;
+        m_state.arena[i].prev = j;
       }
       j = next_j;
     }
@@ -963,18 +885,18 @@ private:
   void merge_checking_all_pairs(Window_list& l, Window_list& r)
   {
     for(Index j = r.head; j != null_index;) {
-      const Index next_j = m_arena[j].next;
+      const Index next_j = m_state.arena[j].next;
       bool j_removed = false;
       for(Index i = l.head; i != null_index && !j_removed;) {
-        const Index next_i = m_arena[i].next;
-        const Pair_outcome o = check_pair(m_arena[i], m_arena[j]);
-        if(o == Pair_outcome::first_removed) { m_arena.unlink(l, i); m_arena.release(i); ++m_stats->pruned_rule_3; }
-        else if(o == Pair_outcome::second_removed) { m_arena.unlink(r, j); m_arena.release(j); ++m_stats->pruned_rule_3; j_removed = true; }
+        const Index next_i = m_state.arena[i].next;
+        const Pair_outcome o = check_pair(m_state.arena[i], m_state.arena[j]);
+        if(o == Pair_outcome::first_removed) { m_state.arena.unlink(l, i); m_state.arena.release(i); ++m_stats->pruned_rule_3; }
+        else if(o == Pair_outcome::second_removed) { m_state.arena.unlink(r, j); m_state.arena.release(j); ++m_stats->pruned_rule_3; j_removed = true; }
         i = next_i;
       }
       j = next_j;
     }
-    m_arena.splice_back(l, r);
+    m_state.arena.splice_back(l, r);
   }
 
   struct Output_frame
@@ -989,14 +911,13 @@ private:
     FT far_x, far_y;            // the far input vertex in the output frame
   };
 
-  typedef std::priority_queue<std::pair<FT, Index>, std::vector<std::pair<FT, Index> >,
-                              std::greater<std::pair<FT, Index> > > Vertex_queue;
-
   const Mesh& m_mesh;
   const FT m_relative_length_tolerance;
   const FT m_relative_proximity_tolerance;
   const FT m_rounding;   // 8 ulps of FT, relative
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
+
+  // The request and result of the propagation under way.
   std::vector<FT>* m_distance = nullptr;
   std::vector<Index>* m_nearest_source = nullptr;
   std::vector<FT>* m_error = nullptr;
@@ -1005,31 +926,9 @@ private:
   const Goal_bound<FT>* m_goal = nullptr;
   Statistics* m_stats = nullptr;
   Recorded_windows<FT>* m_record = nullptr;
+  std::uint32_t m_max_hops = 0;
 
-  // Vertices that emit windows besides the mesh's pseudo-sources: the
-  // vertex sources, and the corners a point source is too close to for the
-  // directions of its rays through them to be accurate.
-  std::vector<unsigned char> m_emits;
-  std::vector<unsigned char> m_popped, m_visited;
-  std::vector<std::size_t> m_visit_epoch;   // the pop that added each face to the traversed area
-  std::size_t m_epoch = 0;
-  bool m_secondary = false;                 // propagating inside R rather than the new faces
-  std::vector<FT> m_emitted_sigma;
-  std::vector<Window_list> m_pending;
-  std::size_t m_pending_count = 0;
-  std::vector<unsigned char> m_is_listed_pending;   // halfedges in m_pending_halfedges
-  std::vector<Index> m_pending_halfedges;          // a superset of those with pending windows
-  std::vector<unsigned char> m_is_target;
-  std::size_t m_targets_left = 0;                  // stop vertices not popped yet
-  Window_arena<FT> m_arena;
-  Vertex_queue m_queue;   // ties broken by vertex index: equal distances never collide
-  Vertex_queue m_face_queue;   // FTP: faces keyed by the distance to their apex
-  std::deque<std::pair<Index, Window_list> > m_geodesic_update;
-  std::vector<Index> m_emissions;
-  std::vector<Apex_occupant<FT> > m_occupants;             // one angle one split, per halfedge
-  Edge_windows<FT> m_edge_windows;                         // edge trimming (VTP-MMP)
-  std::uint32_t m_max_hops = 0;   // edges a ray may cross: those of two faces (or no limit)
-  std::unordered_map<Index, std::vector<Window> > m_along_line;   // pencils along zero-area faces, per halfedge entered
+  Propagation_state<FT> m_state;
 
   // Scratch buffers, kept to avoid allocations in the hot loop.
   std::vector<std::pair<Index, Pencil> > m_visibility;
@@ -1045,4 +944,4 @@ private:
 
 #include <CGAL/enable_warnings.h>
 
-#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_VERTEX_SORTED_PROPAGATION_H
+#endif // CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_WINDOW_PROPAGATION_H
