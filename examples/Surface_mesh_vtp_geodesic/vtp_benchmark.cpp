@@ -4,7 +4,11 @@
 // preprocessing; the best of --repeat runs is reported.
 //
 //   vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] [--variants] [--approximation]
-//                      [--point-to-point]
+//                      [--point-to-point] [--loop L]
+//
+// --loop L first subdivides the mesh L times with CGAL's Loop subdivision
+// (4^L times the faces), for measurements over a range of sizes
+// (scripts/benchmark-scaling.py).
 //
 // Besides the default propagation (which keeps the windows for surface
 // queries) it times one that keeps only vertex distances, and one stopped
@@ -32,6 +36,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
+#include <CGAL/subdivision_method_3.h>
 
 #include <algorithm>
 #include <chrono>
@@ -328,6 +333,9 @@ int main(int argc, char** argv)
   bool approximation = false;
   bool point_to_point = false;
   int batch_count = 16;
+  int loop_levels = 0;
+  const char* usage = "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] "
+                      "[--variants] [--approximation] [--point-to-point] [--loop L]\n";
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--source" && i + 1 < argc) source = std::atoll(argv[++i]);
@@ -338,14 +346,19 @@ int main(int argc, char** argv)
     else if(a == "--point-to-point") point_to_point = true;
     else if(a == "--sources" && i + 1 < argc) source_count = (std::max)(0, std::atoi(argv[++i]));
     else if(a == "--batch" && i + 1 < argc) batch_count = (std::max)(0, std::atoi(argv[++i]));
+    else if(a == "--loop" && i + 1 < argc) loop_levels = (std::max)(0, std::atoi(argv[++i]));
     else if(!a.empty() && a[0] != '-' && path.empty()) path = a;
-    else { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp] [--sources K] [--batch K] [--variants] [--approximation] [--point-to-point]\n"; return 1; }
+    else { std::cerr << usage; return 1; }
   }
-  if(path.empty()) { std::cerr << "usage: vtp_benchmark MESH [--source V] [--repeat N] [--no-smsp]\n"; return 1; }
+  if(path.empty()) { std::cerr << usage; return 1; }
 
   Mesh mesh;
   std::string error;
   if(!Smvg_example::read_triangle_mesh(path, mesh, error)) { std::cerr << "vtp_benchmark: " << error << "\n"; return 1; }
+  if(loop_levels > 0) {
+    CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(loop_levels));
+    path += " (Loop-subdivided " + std::to_string(loop_levels) + (loop_levels == 1 ? " time)" : " times)");
+  }
   if(source < 0 || source >= static_cast<long long>(num_vertices(mesh))) { std::cerr << "vtp_benchmark: source out of range\n"; return 1; }
   const vertex_descriptor s(static_cast<Mesh::size_type>(source));
   const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(mesh);
