@@ -86,16 +86,6 @@ public:
 
   static FT infinity() { return internal::infinity<FT>(); }
 
-  // The edges a ray may cross: those of two faces (a shortest path crosses
-  // each at most once), or no limit where the counter saturates first.
-  static std::uint32_t max_hops(const Mesh& mesh)
-  {
-    std::size_t edges_of_two_faces = 0;
-    for(Index o : mesh.opposite_halfedge) edges_of_two_faces += o != null_index ? 1 : 0;
-    edges_of_two_faces /= 2;
-    return edges_of_two_faces < Window::max_hops ? std::uint32_t(edges_of_two_faces) : Window::max_hops + 1u;
-  }
-
   // Rule 2 checks a new window against the last kept one (the paper) and
   // against this many before it.  Measured on bunny00.off: 0 gives 2.9M
   // propagations, 2 gives 2.0M; more saves little and costs time.
@@ -122,7 +112,7 @@ public:
     if(m_record) m_record->reset(nh);
     else result.windows.reset(0);
     m_state.reset(nv, nh, Rules::one_angle_one_split, Rules::edge_trimming);
-    m_max_hops = max_hops(m_mesh);   // the mesh may have been rebuilt since the construction
+    m_max_hops = max_hops(m_mesh);   // per run: the mesh is built after the engine
     for(Index t : request.stop_vertices)
       if(!m_state.is_target[t]) { m_state.is_target[t] = 1; ++m_state.targets_left; }
     const bool targeted = m_state.targets_left > 0;
@@ -184,6 +174,16 @@ public:
   }
 
 private:
+  // The edges a ray may cross: those of two faces (a shortest path crosses
+  // each at most once), or no limit where the counter saturates first.
+  static std::uint32_t max_hops(const Mesh& mesh)
+  {
+    std::size_t edges_of_two_faces = 0;
+    for(Index o : mesh.opposite_halfedge) edges_of_two_faces += o != null_index ? 1 : 0;
+    edges_of_two_faces /= 2;
+    return edges_of_two_faces < Window::max_hops ? std::uint32_t(edges_of_two_faces) : Window::max_hops + 1u;
+  }
+
   // ------------------------------------------------------------------
   // Vertices, faces, queues
 
