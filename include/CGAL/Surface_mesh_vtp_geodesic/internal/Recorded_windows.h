@@ -51,7 +51,7 @@ public:
 
   void add(Index h, const Window<FT>& w)
   {
-    if((m_size >> block_bits) == m_blocks.size()) m_blocks.emplace_back(new Large_block<Record>(block_size));
+    if((m_size >> block_bits) == m_blocks.size()) m_blocks.push_back(std::make_unique<Large_block<Record> >(block_size));
     record(static_cast<Index>(m_size)) = Record{w.b0, w.b1, w.px, w.py, w.sigma, w.source, m_head[h]};
     m_head[h] = static_cast<Index>(m_size++);
   }
