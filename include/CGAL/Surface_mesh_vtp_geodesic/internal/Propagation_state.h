@@ -21,6 +21,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <unordered_map>
 #include <utility>

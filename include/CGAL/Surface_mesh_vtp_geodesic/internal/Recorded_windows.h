@@ -12,7 +12,6 @@
 
 #include <CGAL/disable_warnings.h>
 
-#include <CGAL/Surface_mesh_vtp_geodesic/internal/Large_block.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
 #include <memory>
@@ -34,9 +33,8 @@ struct Recorded_window
 
 // One singly linked list per halfedge, in blocks of records: no sorting
 // after the propagation, no copying while it grows (fresh memory is what
-// costs, measured: a doubling vector took twice the time of blocks; huge
-// pages, Large_block.h, halve it again), and a reset keeps the blocks for
-// the next propagation.
+// costs, measured: a doubling vector took twice the time of blocks), and a
+// reset keeps the blocks for the next propagation.
 template <class FT>
 class Recorded_windows
 {
@@ -51,7 +49,7 @@ public:
 
   void add(Index h, const Window<FT>& w)
   {
-    if((m_size >> block_bits) == m_blocks.size()) m_blocks.push_back(std::make_unique<Large_block<Record> >(block_size));
+    if((m_size >> block_bits) == m_blocks.size()) m_blocks.emplace_back(new Record[block_size]);
     record(static_cast<Index>(m_size)) = Record{w.b0, w.b1, w.px, w.py, w.sigma, w.source, m_head[h]};
     m_head[h] = static_cast<Index>(m_size++);
   }
@@ -70,13 +68,12 @@ public:
   }
 
 private:
-  // 2^17 records of 5 doubles and 2 indices: three 2 MiB pages.
-  static const std::size_t block_bits = 17, block_size = std::size_t(1) << block_bits;
+  static const std::size_t block_bits = 16, block_size = std::size_t(1) << block_bits;
 
-  Record& record(Index r) { return (*m_blocks[std::size_t(r) >> block_bits])[std::size_t(r) & (block_size - 1)]; }
-  const Record& record(Index r) const { return (*m_blocks[std::size_t(r) >> block_bits])[std::size_t(r) & (block_size - 1)]; }
+  Record& record(Index r) { return m_blocks[std::size_t(r) >> block_bits][std::size_t(r) & (block_size - 1)]; }
+  const Record& record(Index r) const { return m_blocks[std::size_t(r) >> block_bits][std::size_t(r) & (block_size - 1)]; }
 
-  std::vector<std::unique_ptr<Large_block<Record> > > m_blocks;
+  std::vector<std::unique_ptr<Record[]> > m_blocks;
   std::size_t m_size = 0;
   std::vector<Index> m_head;
 };
