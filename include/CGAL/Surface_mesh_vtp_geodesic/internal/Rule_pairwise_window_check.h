@@ -212,6 +212,11 @@ inline Pair_outcome swapped(Pair_outcome o)
 template <class FT, class Margin>
 Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Margin& margin)
 {
+  // Side by side in the same order along the edge and along the boundary
+  // path (the common case): no ray crosses the other window, nothing to
+  // cut, no overlap.  For windows of positive width (all that propagate)
+  // this is what the tests below find, without running them.
+  if((a.b1 <= b.b0 && a.k1 <= b.k0) || (b.b1 <= a.b0 && b.k1 <= a.k0)) return Pair_outcome::keep_both;
   Pair_outcome o = Pair_outcome::keep_both;
   if(a.k1 <= b.k0) o = check_key_ordered_pair(a, b, margin);
   else if(b.k1 <= a.k0) o = swapped(check_key_ordered_pair(b, a, margin));

@@ -636,15 +636,20 @@ private:
     // this, windows go round the apex of a needle cone about pi / (angle
     // sum) times, and for ever round a closed sliver thinner than rounding
     // (every turn ties).
+    // (Computed in registers and stored together: reading back a bit-field
+    // just stored defeats store forwarding.)
     const bool round_the_same_vertex = w.turns != 0 && w.pivot_at_origin == (o.left ? 1u : 0u);
-    n.turns = !round_the_same_vertex ? 2u : w.turns == Window::max_turns ? w.turns : w.turns + 1u;
-    n.pivot_at_origin = o.left;   // the left output edge starts at the input's origin, the right one ends at its end
-    n.hops = w.hops == Window::max_hops ? w.hops : w.hops + 1u;
+    const std::uint32_t turns = !round_the_same_vertex ? 2u : w.turns == Window::max_turns ? w.turns : w.turns + 1u;
+    const std::uint32_t hops = w.hops == Window::max_hops ? w.hops : w.hops + 1u;
     const Index pivot = o.left ? o.start_vertex : o.end_vertex;
-    if(n.turns > std::uint32_t(m_mesh.corner_begin[pivot + 1] - m_mesh.corner_begin[pivot]) || n.hops > m_max_hops) {
+    if(turns > std::uint32_t(m_mesh.corner_begin[pivot + 1] - m_mesh.corner_begin[pivot]) || hops > m_max_hops) {
       ++m_stats->pruned_repeated_crossing;
       return;
     }
+    n.turns = turns;
+    n.pivot_at_origin = o.left;   // the left output edge starts at the input's origin, the right one ends at its end
+    n.hops = hops;
+    n.exact0 = n.exact1 = true;
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
     n.source = w.source;
@@ -683,7 +688,6 @@ private:
     }
     n.k0 = o.key_offset + x0;
     n.k1 = o.key_offset + x1;
-    n.exact0 = n.exact1 = true;
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
     if(Rules::checking_with_vertices &&
