@@ -36,7 +36,7 @@ W window(double b0, double b1, double px, double py, double sigma, double k0, do
   w.d1 = distance_to_source(w, b1);
   w.k0 = k0; w.k1 = k1;
   w.exact0 = w.exact1 = exact;
-  w.source = 0; w.prev = w.next = null_index;
+  w.lineage = 0; w.prev = w.next = null_index;
   return w;
 }
 

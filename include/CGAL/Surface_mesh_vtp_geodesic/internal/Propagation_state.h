@@ -51,6 +51,7 @@ struct Propagation_state
   bool secondary = false;                // propagating inside the area rather than across the new faces
 
   Window_arena<FT> arena;
+  Lineage_table<FT> lineages;
   Wavefront<FT> wavefront;
   std::deque<std::pair<Index, Window_list> > geodesic_update;   // lists to propagate across visited faces
   std::vector<Index> emissions;                                 // vertices about to emit
@@ -61,7 +62,7 @@ struct Propagation_state
   std::unordered_map<Index, std::vector<Window<FT> > > along_line;   // pencils along zero-area faces, per halfedge entered
 
   void reset(std::size_t number_of_vertices, std::size_t number_of_halfedges, bool one_angle_one_split,
-             bool edge_trimming)
+             bool edge_trimming, bool with_errors)
   {
     popped.assign(number_of_vertices, 0);
     emits.assign(number_of_vertices, 0);
@@ -72,6 +73,7 @@ struct Propagation_state
     secondary = false;
     wavefront.reset(number_of_halfedges);
     arena.clear();
+    lineages.reset(with_errors);
     geodesic_update.clear();
     emissions.clear();
     if(one_angle_one_split) occupants.assign(number_of_halfedges, Apex_occupant<FT>());
@@ -89,7 +91,7 @@ struct Propagation_state
     const std::size_t per_face = visited.capacity() + visit_epoch.capacity() * sizeof(std::size_t);
     std::size_t per_edge = occupants.capacity() * sizeof(Apex_occupant<FT>) + edge_windows.memory_bytes();
     for(const auto& e : along_line) per_edge += sizeof(e) + e.second.capacity() * sizeof(Window<FT>);
-    return per_vertex + per_face + wavefront.memory_bytes() + per_edge + arena.memory_bytes();
+    return per_vertex + per_face + wavefront.memory_bytes() + per_edge + arena.memory_bytes() + lineages.memory_bytes();
   }
 };
 

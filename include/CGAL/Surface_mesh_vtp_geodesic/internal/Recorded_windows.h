@@ -47,10 +47,11 @@ public:
     m_head.assign(number_of_halfedges, null_index);
   }
 
-  void add(Index h, const Window<FT>& w)
+  // w, whose paths come from the source at position `source` of the request.
+  void add(Index h, const Window<FT>& w, Index source)
   {
     if((m_size >> block_bits) == m_blocks.size()) m_blocks.emplace_back(new Record[block_size]);
-    record(static_cast<Index>(m_size)) = Record{w.b0, w.b1, w.px, w.py, w.sigma, w.source, m_head[h]};
+    record(static_cast<Index>(m_size)) = Record{w.b0, w.b1, w.px, w.py, w.sigma, source, m_head[h]};
     m_head[h] = static_cast<Index>(m_size++);
   }
 

@@ -10,6 +10,8 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -37,8 +39,9 @@ const Index null_index = -1;
   key of the ray ending at b0 (resp. b1) is exactly k0 (resp. k1) while
   exact0 (resp. exact1) holds.
 
-  `error` bounds how far the distances of the window may be below the true
-  ones (the approximation's xi, Window_merging.h); 0 for exact windows.
+  `lineage` is what the window's paths share with every window they came
+  from or lead to: the source they come from and, in an approximation, how
+  far their distances may be below the true ones (see Lineage).
 */
 template <class FT>
 struct Window
@@ -48,22 +51,65 @@ struct Window
   FT px, py;
   FT sigma;
   FT k0, k1;
-  FT error;
   // exact0 and exact1, then what the rays crossed (a shortest path crosses
   // an edge at most once, see Window_propagation::emit_part): one word.
   std::uint32_t exact0 : 1, exact1 : 1;
   std::uint32_t pivot_at_origin : 1;   // the end of the window's halfedge that `turns` goes round
   std::uint32_t turns : 8;             // edges crossed in a row round one vertex (0: none yet), saturating
   std::uint32_t hops : 21;             // edges crossed since the pseudo-source, saturating
-  Index source;       // which source the paths of the window come from
+  Index lineage;      // its source and error bound, see Lineage_table
   Index prev, next;   // intrusive doubly linked window list
 
-  Window() : error(0), exact0(0), exact1(0), pivot_at_origin(0), turns(0), hops(0) {}
+  Window() : exact0(0), exact1(0), pivot_at_origin(0), turns(0), hops(0) {}
 
   static const std::uint32_t max_turns = 255, max_hops = (1u << 21) - 1;
 
   FT distance_at_b0() const { return sigma + d0; }
   FT distance_at_b1() const { return sigma + d1; }
+};
+
+/*
+  Where the paths of a window come from, passed on unchanged to the windows
+  they propagate into: the position of their source in the request, and the
+  approximation's accumulated error bound (the xi of Window_merging.h),
+  which only a merge changes.  An exact propagation (no error) keeps the
+  source's position itself in Window::lineage; an approximate one keeps the
+  index of an entry here, one per emission and per merge.  A window is then
+  88 bytes rather than 96: less memory traffic in the hot loop, measurably
+  faster on large meshes.
+*/
+template <class FT>
+class Lineage_table
+{
+public:
+  // `with_errors`: an approximation, whose windows carry error bounds.
+  void reset(bool with_errors)
+  {
+    m_with_errors = with_errors;
+    m_entries.clear();
+  }
+
+  Index make(Index source, const FT& error)
+  {
+    CGAL_assertion(m_with_errors || error == FT(0));
+    if(!m_with_errors) return source;
+    m_entries.push_back(Entry{source, error});
+    return static_cast<Index>(m_entries.size() - 1);
+  }
+
+  Index source(Index lineage) const { return m_with_errors ? m_entries[lineage].source : lineage; }
+  FT error(Index lineage) const { return m_with_errors ? m_entries[lineage].error : FT(0); }
+
+  std::size_t memory_bytes() const { return m_entries.capacity() * sizeof(Entry); }
+
+private:
+  struct Entry
+  {
+    Index source;
+    FT error;
+  };
+  bool m_with_errors = false;
+  std::vector<Entry> m_entries;
 };
 
 // The smallest distance on the interval of w (at the foot of its

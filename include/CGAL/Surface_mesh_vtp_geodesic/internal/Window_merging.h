@@ -55,10 +55,12 @@ public:
   explicit Window_merging(const Merging_tolerance<FT>& tolerance) : m_tolerance(tolerance) {}
 
   // Replaces w0 by the merge of w0 and w1, its right neighbour on the same
-  // halfedge, if every constraint holds; w0 is unchanged otherwise.
-  bool merge(Window& w0, const Window& w1) const
+  // halfedge, if every constraint holds (the merged window's error bound a
+  // new entry of `lineages`); w0 is unchanged otherwise.
+  bool merge(Window& w0, const Window& w1, Lineage_table<FT>& lineages) const
   {
-    if(w0.source != w1.source) return false;   // the nearest source of the merged paths must be one
+    const Index source = lineages.source(w0.lineage);
+    if(source != lineages.source(w1.lineage)) return false;   // the nearest source of the merged paths must be one
     if(!(w0.py < FT(0)) || !(w1.py < FT(0))) return false;   // pencils along their edge's line
     const FT q0 = w0.b0, q1 = w1.b1, l = q1 - q0;
     // Adjacent or overlapping, left to right: the union has no gap.
@@ -97,10 +99,10 @@ public:
     // (with visibility, nowhere beyond the edge either: D' <= D'(x) + |x - p|).
     if(above0 > round || above1 > round) return false;
     const FT local = (std::max)((std::max)(below0, below1), FT(0));
-    const FT accumulated = (std::max)(w0.error, w1.error) + local;
+    const FT accumulated = (std::max)(lineages.error(w0.lineage), lineages.error(w1.lineage)) + local;
     if(!(local <= m_tolerance.local_share * m_tolerance.epsilon * nearest)) return false;
     if(!(accumulated <= m_tolerance.epsilon * nearest)) return false;
-    m.error = accumulated;
+    m.lineage = lineages.make(source, accumulated);
     w0 = m;
     return true;
   }

@@ -111,7 +111,7 @@ public:
     m_record = request.record_windows ? &result.windows : nullptr;
     if(m_record) m_record->reset(nh);
     else result.windows.reset(0);
-    m_state.reset(nv, nh, Rules::one_angle_one_split, Rules::edge_trimming);
+    m_state.reset(nv, nh, Rules::one_angle_one_split, Rules::edge_trimming, m_approximation.active());
     m_max_hops = max_hops(m_mesh);   // per run: the mesh is built after the engine
     for(Index t : request.stop_vertices)
       if(!m_state.is_target[t]) { m_state.is_target[t] = 1; ++m_state.targets_left; }
@@ -124,7 +124,8 @@ public:
         m_state.emits[s.vertex] = 1;
         update_distance(s.vertex, FT(0), label, FT(0));
       } else {
-        for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, FT(0), label, FT(0)); });
+        const Index lineage = m_state.lineages.make(label, FT(0));
+        for_each_face_of(m_mesh, s, [&](Index f, const std::array<FT, 3>& b) { emit_point_source_windows(f, b, FT(0), lineage); });
       }
     }
 
@@ -338,6 +339,7 @@ private:
     m_state.emitted_sigma[v] = sigma;
     m_state.secondary = false;   // new windows go first in a waiting list (Section 5.2)
     ++m_stats->pseudo_source_emissions;
+    const Index lineage = m_state.lineages.make(source, error);
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index hv = m_mesh.corners[c];       // v -> a
       const Index h = next_halfedge(hv);        // a -> b, opposite to v
@@ -354,8 +356,7 @@ private:
       w.px = L - m_mesh.apex_x[h]; w.py = -ay;
       w.d0 = m_mesh.length[hb]; w.d1 = m_mesh.length[hv];
       w.sigma = sigma;
-      w.source = source;
-      w.error = error;
+      w.lineage = lineage;
       w.k0 = w.k1 = m_mesh.length[hb];          // v on the path b -> v -> a
       w.exact0 = w.exact1 = true;
       w.hops = 1;   // about to cross its edge
@@ -374,7 +375,7 @@ private:
       deliver(target, Side::left);
     }
     m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) {
-      emit_point_source_windows(e.face, e.barycentric, sigma, source, error);
+      emit_point_source_windows(e.face, e.barycentric, sigma, lineage);
     });
   }
 
@@ -383,9 +384,11 @@ private:
   // edge that does not contain it.  The point is inside the face last
   // crossed, not on its boundary path, so the windows' keys are unknown:
   // the full range, which only the pointwise tests use.
-  void emit_point_source_windows(Index f, const std::array<FT, 3>& b, const FT& sigma, Index source, const FT& error)
+  void emit_point_source_windows(Index f, const std::array<FT, 3>& b, const FT& sigma, Index lineage)
   {
     m_state.secondary = false;
+    const Index source = m_state.lineages.source(lineage);
+    const FT error = m_state.lineages.error(lineage);
     const FT longest = (std::max)((std::max)(m_mesh.length[3 * f], m_mesh.length[3 * f + 1]), m_mesh.length[3 * f + 2]);
     for(Index h = 3 * f; h < 3 * f + 3; ++h) {
       FT x, y;
@@ -403,8 +406,7 @@ private:
       w.px = L - x; w.py = -y;
       w.d0 = to_end; w.d1 = to_origin;
       w.sigma = sigma;
-      w.source = source;
-      w.error = error;
+      w.lineage = lineage;
       w.k0 = -infinity(); w.k1 = infinity();
       w.exact0 = w.exact1 = false;
       w.hops = 1;
@@ -429,15 +431,16 @@ private:
     m_state.secondary = m_state.visit_epoch[face_of(h)] != m_state.epoch;
     if(Rules::edge_trimming) drop_removed_windows(list);
     if(m_record)
-      for(Index i = list.head; i != null_index; i = m_state.arena[i].next) m_record->add(h, m_state.arena[i]);
+      for(Index i = list.head; i != null_index; i = m_state.arena[i].next)
+        m_record->add(h, m_state.arena[i], m_state.lineages.source(m_state.arena[i].lineage));
     // Merged after recording: paths are traced through the windows as they
     // were before the merge (Surazhsky et al. 2005, Section 4.3).
     if(m_approximation.active()) merge_adjacent_windows(list);
 
     // Rule 1: the list's distance to C and its separating point.
     m_visibility.clear();
-    FT best = infinity(), separating_point = FT(0), best_error = FT(0);
-    Index best_source = null_index;
+    FT best = infinity(), separating_point = FT(0);
+    Index best_lineage = null_index;
     for(Index i = list.head; i != null_index; i = m_state.arena[i].next) {
       const Window& w = m_state.arena[i];
       if(!(w.py < FT(0)) || !(L > FT(0))) {
@@ -454,7 +457,7 @@ private:
           for(const FT& x : candidates) {
             const FT dx = cx - x;
             const FT d = distance_at(w, x) + CGAL::sqrt(dx * dx + cy * cy);
-            if(d < best) { best = d; separating_point = x; best_source = w.source; best_error = w.error; }
+            if(d < best) { best = d; separating_point = x; best_lineage = w.lineage; }
           }
         }
         continue;
@@ -462,10 +465,11 @@ private:
       const Apex_visibility<FT> a = apex_visibility(w, cx, cy);
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
-      if(a.distance < best) { best = a.distance; separating_point = a.sp; best_source = w.source; best_error = w.error; }
+      if(a.distance < best) { best = a.distance; separating_point = a.sp; best_lineage = w.lineage; }
       if(Rules::one_angle_one_split) m_state.occupants[h].occupy(a);
     }
-    update_distance(vc, best, best_source, best_error);
+    if(best_lineage != null_index)
+      update_distance(vc, best, m_state.lineages.source(best_lineage), m_state.lineages.error(best_lineage));
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
     if(Rules::one_angle_one_split)
@@ -549,7 +553,7 @@ private:
       const Index j = m_state.arena[i].next;
       if(j == null_index) break;
       const std::uint32_t hops = (std::min)(m_state.arena[i].hops, m_state.arena[j].hops);
-      if(merging.merge(m_state.arena[i], m_state.arena[j])) {
+      if(merging.merge(m_state.arena[i], m_state.arena[j], m_state.lineages)) {
         // The merged pencil's rays are new: what the old rays crossed does
         // not bound them (see emit_part), only the fewer hops of the two.
         m_state.arena[i].turns = 0;
@@ -652,8 +656,7 @@ private:
     n.exact0 = n.exact1 = true;
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
-    n.source = w.source;
-    n.error = w.error;
+    n.lineage = w.lineage;
     const FT apex_param = o.left ? o.length : FT(0);
     FT s0, s1;
     if(along_line) {
