@@ -756,8 +756,12 @@ private:
     return !(width > min_length) && !(width * CGAL::abs(w.py) > m_relative_length_tolerance * w.d0 * w.d1);
   }
 
-  // One whose nearest point is beyond the radius reaches nothing within it.
-  bool is_beyond_maximum_distance(const Window& w) const { return nearest_distance(w) > m_maximum_distance; }
+  // One whose nearest point is beyond the radius reaches nothing within it
+  // (no radius, the usual case: nothing to compute).
+  bool is_beyond_maximum_distance(const Window& w) const
+  {
+    return m_maximum_distance < infinity() && nearest_distance(w) > m_maximum_distance;
+  }
 
   // A search towards one point: w, on halfedge h, carries no path that reaches it in time.
   bool misses_goal(const Window& w, Index h) const
