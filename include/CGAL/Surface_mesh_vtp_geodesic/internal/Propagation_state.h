@@ -44,10 +44,11 @@ struct Propagation_state
   std::vector<unsigned char> is_target;
   std::size_t targets_left = 0;          // stop vertices not popped yet
 
-  // Per face.
-  std::vector<unsigned char> visited;    // in the traversed area
-  std::vector<std::size_t> visit_epoch;  // the pop that added the face to it
-  std::size_t epoch = 0;
+  // Per face: the pop that added the face to the traversed area, 0 while it
+  // is not in it (pops count from 1).
+  std::vector<std::uint32_t> visit_epoch;
+  std::uint32_t epoch = 1;
+  bool is_visited(Index f) const { return visit_epoch[f] != 0; }
   bool secondary = false;                // propagating inside the area rather than across the new faces
 
   Window_arena<FT> arena;
@@ -67,9 +68,8 @@ struct Propagation_state
     popped.assign(number_of_vertices, 0);
     emits.assign(number_of_vertices, 0);
     emitted_sigma.assign(number_of_vertices, internal::infinity<FT>());
-    visited.assign(number_of_halfedges / 3, 0);
     visit_epoch.assign(number_of_halfedges / 3, 0);
-    epoch = 0;
+    epoch = 1;
     secondary = false;
     wavefront.reset(number_of_halfedges);
     arena.clear();
@@ -88,7 +88,7 @@ struct Propagation_state
   {
     const std::size_t per_vertex = popped.capacity() + emits.capacity() + is_target.capacity() +
                                    emitted_sigma.capacity() * sizeof(FT);
-    const std::size_t per_face = visited.capacity() + visit_epoch.capacity() * sizeof(std::size_t);
+    const std::size_t per_face = visit_epoch.capacity() * sizeof(std::uint32_t);
     std::size_t per_edge = occupants.capacity() * sizeof(Apex_occupant<FT>) + edge_windows.memory_bytes();
     for(const auto& e : along_line) per_edge += sizeof(e) + e.second.capacity() * sizeof(Window<FT>);
     return per_vertex + per_face + wavefront.memory_bytes() + per_edge + arena.memory_bytes() + lineages.memory_bytes();

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s) : The Surface_mesh_vtp_geodesic developers
 //
-// A window (Mitchell-Mount-Papadimitriou, Surazhsky et al. 2005) and the
-// arena that stores them.
+// A window (Mitchell-Mount-Papadimitriou, Surazhsky et al. 2005), the
+// lineages windows pass on, and the arena that stores them.
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_WINDOW_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_WINDOW_H
@@ -41,7 +41,7 @@ const Index null_index = -1;
 
   `lineage` is what the window's paths share with every window they came
   from or lead to: the source they come from and, in an approximation, how
-  far their distances may be below the true ones (see Lineage).
+  far their distances may be below the true ones (see Lineage_table).
 */
 template <class FT>
 struct Window

@@ -147,7 +147,7 @@ public:
     for(;;) {
       Index next;
       if(Management::face_sorted) {
-        while(m_state.wavefront.pop_face(next, [&](const FT&, Index f) { return m_state.visited[f] != 0; })) {
+        while(m_state.wavefront.pop_face(next, [&](const FT&, Index f) { return m_state.is_visited(f); })) {
           ++m_state.epoch;
           visit_face(next);
           geodesic_update();
@@ -273,8 +273,7 @@ private:
 
   void visit_face(Index f)
   {
-    if(m_state.visited[f]) return;
-    m_state.visited[f] = 1;
+    if(m_state.is_visited(f)) return;
     m_state.visit_epoch[f] = m_state.epoch;
     if(Management::face_sorted) {
       // FTP pops no vertex: a vertex counts as popped, and a pseudo-source
@@ -821,7 +820,7 @@ private:
     }
     m_output.clear();
 
-    if(m_state.visited[face_of(target)]) {
+    if(m_state.is_visited(face_of(target))) {
       // Inside the traversed area: move on independently.
       m_state.geodesic_update.push_back(std::make_pair(target, incoming));
       return;
