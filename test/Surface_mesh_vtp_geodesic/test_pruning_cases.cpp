@@ -42,6 +42,37 @@ W window(double b0, double b1, double px, double py, double sigma, double k0, do
 
 // Rule 2 / Prop. A.1 with ordered keys: every ray of f ending after K = 0.5
 // crosses g's boundary ray ending at K, where g is shorter: f keeps [0, 0.5].
+// The hot loop moves windows around: at 96 bytes (a source and an error
+// field each) it was measurably slower on large meshes than at 88.
+TEST(Window, stays_within_88_bytes)
+{
+  EXPECT_LE(sizeof(W), 88u);
+}
+
+TEST(Lineage_table, exact_lineages_are_sources_and_approximate_ones_are_entries)
+{
+  Lineage_table<double> t;
+  t.reset(false);
+  EXPECT_EQ(t.make(7, 0.0), 7);
+  EXPECT_EQ(t.source(7), 7);
+  EXPECT_EQ(t.error(7), 0.0);
+  EXPECT_EQ(t.memory_bytes(), 0u);
+
+  t.reset(true);
+  const Index a = t.make(3, 0.0), b = t.make(3, 0.25), c = t.make(5, 0.5);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(t.source(a), 3);
+  EXPECT_EQ(t.error(a), 0.0);
+  EXPECT_EQ(t.source(b), 3);
+  EXPECT_EQ(t.error(b), 0.25);
+  EXPECT_EQ(t.source(c), 5);
+  EXPECT_EQ(t.error(c), 0.5);
+
+  t.reset(true);   // a new propagation starts with no entries
+  EXPECT_EQ(t.make(9, 0.125), 0);
+  EXPECT_EQ(t.error(0), 0.125);
+}
+
 TEST(Pairwise_check, key_ordered_windows_trim_the_rays_that_cross_a_shorter_boundary_ray)
 {
   W f = window(0, 1, 0.2, -1, 0.5, 0, 1);
