@@ -40,8 +40,6 @@ W window(double b0, double b1, double px, double py, double sigma, double k0, do
   return w;
 }
 
-// Rule 2 / Prop. A.1 with ordered keys: every ray of f ending after K = 0.5
-// crosses g's boundary ray ending at K, where g is shorter: f keeps [0, 0.5].
 // The hot loop moves windows around: at 96 bytes (a source and an error
 // field each) it was measurably slower on large meshes than at 88.
 TEST(Window, stays_within_88_bytes)
@@ -73,6 +71,8 @@ TEST(Lineage_table, exact_lineages_are_sources_and_approximate_ones_are_entries)
   EXPECT_EQ(t.error(0), 0.125);
 }
 
+// Rule 2 / Prop. A.1 with ordered keys: every ray of f ending after K = 0.5
+// crosses g's boundary ray ending at K, where g is shorter: f keeps [0, 0.5].
 TEST(Pairwise_check, key_ordered_windows_trim_the_rays_that_cross_a_shorter_boundary_ray)
 {
   W f = window(0, 1, 0.2, -1, 0.5, 0, 1);
