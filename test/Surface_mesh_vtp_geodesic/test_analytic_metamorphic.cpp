@@ -700,11 +700,13 @@ TEST(Api, statistics_are_filled)
 // (A change of the order in which equal-priority work is done moves the
 // counts by a few parts per million: the renumbering moved bunny00's by +5;
 // laying a face out with its area from its best-conditioned corner, and the
-// far output edge from the angle at its vertex, moved cheese's by +5.)
+// far output edge from the angle at its vertex, moved cheese's by +5; frames
+// from the far end of edges 64 times longer than the shortest edge there, by
+// +2, with the distances' sum unchanged to the last digit.)
 TEST(Window_counts, the_default_rules_prune_as_much_as_they_did)
 {
   const std::pair<const char*, std::size_t> counts[] = {
-    {"elephant.off", 47337}, {"cheese.off", 283930}, {"bunny00.off", 1987382}};
+    {"elephant.off", 47337}, {"cheese.off", 283932}, {"bunny00.off", 1987382}};
   for(const auto& c : counts) {
     std::shared_ptr<const Mesh> m = cgal_mesh(c.first);
     ASSERT_TRUE(m) << c.first;

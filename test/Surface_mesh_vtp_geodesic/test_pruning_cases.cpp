@@ -126,21 +126,27 @@ TEST(Pairwise_check, windows_each_shorter_on_one_side_are_both_kept)
 }
 
 // Checking with vertices (Case 12): the start vertex S (x = 0) at distance
-// d_start reaches the window's end b1 in d_start + b1.
+// d_start reaches the window's end b1 in d_start + b1.  In a frame measured
+// from the edge's end (S at x = -1), the same.
 TEST(Vertex_check, a_window_longer_than_the_path_through_a_vertex_is_removed)
 {
   const W w = window(0.2, 0.8, 0.5, -1, 2, 0, 1);
-  EXPECT_TRUE(is_dominated_by_vertices(w, 1., 0., inf, inf, 0.5, -1., true, margin));   // through S
-  EXPECT_TRUE(is_dominated_by_vertices(w, 1., inf, 0., inf, 0.5, -1., true, margin));   // through E
-  EXPECT_TRUE(is_dominated_by_vertices(w, 1., inf, inf, 0., 0.2, -0.1, true, margin));  // through the far vertex
+  EXPECT_TRUE(is_dominated_by_vertices(w, 0., 1., 0., inf, inf, 0.5, -1., true, margin));   // through S
+  EXPECT_TRUE(is_dominated_by_vertices(w, 0., 1., inf, 0., inf, 0.5, -1., true, margin));   // through E
+  EXPECT_TRUE(is_dominated_by_vertices(w, 0., 1., inf, inf, 0., 0.2, -0.1, true, margin));  // through the far vertex
+  const W from_end = window(-0.8, -0.2, -0.5, -1, 2, 0, 1);
+  EXPECT_TRUE(is_dominated_by_vertices(from_end, -1., 0., 0., inf, inf, -0.5, -1., true, margin));
+  EXPECT_TRUE(is_dominated_by_vertices(from_end, -1., 0., inf, 0., inf, -0.5, -1., true, margin));
+  // The path through S is measured from S, not from x = 0: 2.5 + 0.8 is longer than w(b1).
+  EXPECT_FALSE(is_dominated_by_vertices(from_end, -1., 0., 2.5, inf, inf, -0.5, -1., true, margin));
 }
 
 TEST(Vertex_check, a_window_shorter_than_every_path_through_a_vertex_is_kept)
 {
   const W w = window(0.2, 0.8, 0.5, -1, 0, 0, 1);
-  EXPECT_FALSE(is_dominated_by_vertices(w, 1., 1., 1., 1., 0.5, -1., true, margin));
+  EXPECT_FALSE(is_dominated_by_vertices(w, 0., 1., 1., 1., 1., 0.5, -1., true, margin));
   // Exactly tied with the path through S: kept.
-  EXPECT_FALSE(is_dominated_by_vertices(w, 1., w.distance_at_b1() - 0.8, inf, inf, 0.5, -1., true, margin));
+  EXPECT_FALSE(is_dominated_by_vertices(w, 0., 1., w.distance_at_b1() - 0.8, inf, inf, 0.5, -1., true, margin));
 }
 
 // Rule 1: a window sees the apex C through the point of its interval

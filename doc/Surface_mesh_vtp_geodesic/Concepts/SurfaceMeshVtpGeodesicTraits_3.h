@@ -142,6 +142,12 @@ public:
   /// over that of `double`.
   double relative_vertex_proximity_tolerance() const;
 
+  /// An edge more than this many times longer than the shortest edge at one of its ends is
+  /// given, on both of its sides, in frames whose origin is that end: coordinates near a vertex
+  /// are then known to rounding relative to the mesh's geometry there, not to the edge's length
+  /// (faces 1e16 times longer than their neighbours' edges keep every digit).  Default model: `64`.
+  double frame_anchor_ratio() const;
+
   /// Every pruning comparison `a < b` of the default model's `Path_length_comparison` is
   /// evaluated as `a < b * (1 - relative_distance_tolerance())`.
   /// A near-tie therefore never discards a window. The filtered model widens each length by

@@ -339,7 +339,8 @@ public:
   /// \throws std::invalid_argument for a bad parameter value
   /// \throws std::runtime_error if a distance comes out shorter than the straight line to its source,
   ///         which no path on the surface is: the mesh needs more precision than `FT` has where the
-  ///         paths run (faces about 1e16 times longer than their neighbours); the object then answers
+  ///         paths run (faces about 1e16 times longer than the distances across them, which paths cross
+  ///         far from the ends of their long edges); the object then answers
   ///         no query until the next `propagate()` succeeds (`is_up_to_date()` is `false`)
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   void propagate(const CGAL_NP_CLASS& np = parameters::default_values())
@@ -1184,9 +1185,9 @@ private:
   // Every distance is the length of a path on the surface, so no shorter than the straight line
   // to its source (less the approximation's error, and rounding: 1e-12 of the length, and a
   // thousand ulps of the two points' coordinates, for points a hair apart).  A shorter one betrays
-  // precision FT does not have where the paths run: faces some 1e16 times longer than their
-  // neighbours put the points near their short ends below the resolution of their long edges'
-  // frames (found by fuzzing).  It is reported, not returned.
+  // precision FT does not have where the paths run: a window crossing an edge far from both of its
+  // ends is placed to the edge's rounding, and faces some 1e16 times longer than the distances
+  // across them put their points below that resolution.  It is reported, not returned.
   static bool is_below_straight_line(const FT& d, const std::array<FT, 3>& p, const std::array<FT, 3>& q, const FT& epsilon)
   {
     FT magnitude = FT(0);
@@ -1199,7 +1200,7 @@ private:
   {
     throw std::runtime_error("Surface_mesh_vtp_geodesic: a distance came out shorter than the straight line to its "
                              "source: the mesh needs more precision than the number type has (faces about 1e16 times "
-                             "longer than their neighbours where the paths run); use a longer one, such as "
+                             "longer than the distances across them); use a longer one, such as "
                              "Simple_cartesian<CGAL::Gmpfr>");
   }
   void check_straight_line_bound(const Surface_mesh_vtp_geodesics_3::internal::Propagation_result<FT>& result,

@@ -179,6 +179,12 @@ public:
   /// ten times the square root of the precision.
   static double relative_vertex_proximity_tolerance() { return 1e-7 * std::sqrt(precision()); }
 
+  /// An edge more than this many times longer than the shortest edge at
+  /// one of its ends is measured, on both sides, from that end: a point near
+  /// a vertex is then known to rounding relative to the geometry there, not
+  /// to the edge's length.  Below it, each side measures from its own origin.
+  static double frame_anchor_ratio() { return 64; }
+
   /// A source or query location whose barycentric coordinate is below this
   /// is taken to lie on the opposite edge (or at a vertex, for two): a vertex
   /// given as a face location is that vertex (CGAL issue 9646).

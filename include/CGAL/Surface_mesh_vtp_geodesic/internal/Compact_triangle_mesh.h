@@ -59,6 +59,42 @@ struct Compact_triangle_mesh
   std::vector<FT> length;        // |AB|, identical on both sides of an edge
   std::vector<FT> apex_x;        // opposite vertex C in the frame of AB:
   std::vector<FT> apex_y;        // A = (0,0), B = (length,0), apex_y >= 0
+  // Where windows on the halfedge measure from (see frame()): 0 at its
+  // origin, 1 at its end.
+  std::vector<unsigned char> anchored_at_end;
+
+  /*
+    The frame windows on halfedge h (from A to B, apex C) are given in: x
+    along AB, the face on the side y > 0, and its origin at A, or at B where
+    the edge is far longer than the geometry at B (anchored_at_end[h]).
+    Coordinates are known to rounding relative to their distance from the
+    origin: a window near B of an edge 1e16 times longer than the edges at B
+    would lose every digit in a frame from A.  The two sides of such an edge
+    measure from the same end, so that the twin of a point is exactly
+    twin_offset(h) - x (0 - x there, L - x on an edge measured from each
+    side's own origin).
+  */
+  struct Frame
+  {
+    FT a, b;     // x of A and of B: 0 and L, or -L and 0
+    FT cx, cy;   // C
+  };
+  Frame frame(Index h) const
+  {
+    const FT& L = length[h];
+    if(!anchored_at_end[h]) return Frame{FT(0), L, apex_x[h], apex_y[h]};
+    // C from B, read off the layout of the halfedge from B (A is its apex):
+    // L - apex_x would be as coarse as the frame from A.
+    const Index hn = next_halfedge(h);
+    return Frame{-L, FT(0), -(length[hn] * apex_x[hn]) / L, apex_y[h]};
+  }
+  FT origin_x(Index h) const { return anchored_at_end[h] ? -length[h] : FT(0); }
+  FT end_x(Index h) const { return anchored_at_end[h] ? FT(0) : length[h]; }
+  FT twin_offset(Index h) const
+  {
+    const Index o = opposite_halfedge[h];
+    return anchored_at_end[h] || (o != null_index && anchored_at_end[o]) ? FT(0) : length[h];
+  }
 
   // Per vertex: the halfedges leaving it (one per incident face corner).
   std::vector<Index> corner_begin;
@@ -168,6 +204,7 @@ struct Compact_triangle_mesh
 
     refuse_edges_too_short_to_square();
     build_vertex_corners();
+    choose_frame_anchors(traits.frame_anchor_ratio());
     classify_vertices(traits);
     find_vertices_on_edges();
     return numbering;
@@ -176,7 +213,8 @@ struct Compact_triangle_mesh
   std::size_t memory_bytes() const
   {
     return (origin.capacity() + opposite_halfedge.capacity() + corner_begin.capacity() + corners.capacity()) * sizeof(Index) +
-           (length.capacity() + apex_x.capacity() + apex_y.capacity()) * sizeof(FT) + is_pseudo_source.capacity();
+           (length.capacity() + apex_x.capacity() + apex_y.capacity()) * sizeof(FT) + anchored_at_end.capacity() +
+           is_pseudo_source.capacity();
   }
 
 private:
@@ -280,6 +318,29 @@ private:
     for(Index h = 0; h < static_cast<Index>(origin.size()); ++h) corners[fill[origin[h]]++] = h;
   }
 
+  // A halfedge is measured from its end B if its edge is more than `ratio`
+  // times longer than the shortest edge at B, and that is shorter than the
+  // shortest at its origin (see frame()): the frames of both sides then
+  // have their origin at B.
+  void choose_frame_anchors(double ratio)
+  {
+    const Index nf = static_cast<Index>(number_of_faces);
+    auto end_of = [this](Index f, int k) { return origin[3 * f + (k == 2 ? 0 : k + 1)]; };
+    std::vector<FT> shortest(number_of_vertices, internal::infinity<FT>());
+    for(Index f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k) {
+        const FT& l = length[3 * f + k];
+        if(!(l > FT(0))) continue;
+        for(Index v : { origin[3 * f + k], end_of(f, k) }) if(l < shortest[v]) shortest[v] = l;
+      }
+    anchored_at_end.assign(origin.size(), 0);
+    for(Index f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k) {
+        const FT& at_end = shortest[end_of(f, k)];
+        anchored_at_end[3 * f + k] = at_end < shortest[origin[3 * f + k]] && length[3 * f + k] > FT(ratio) * at_end;
+      }
+  }
+
   // Whether an edge of the face of h through its origin is shorter than
   // `tolerance` times the face's longest edge (a zero-length edge, or one
   // so short that rays through its other end have no accurate direction).
@@ -340,17 +401,37 @@ std::array<FT, 3> corner_barycentric(Index h)
   return b;
 }
 
-// A point of face f in the frame of its halfedge h = 3f + i: corner i at
-// the origin, corner i+1 at (length, 0), corner i+2 at the apex.
+// A point of face f from corner i, in the axes of its halfedge h = 3f + i:
+// corner i at the origin, corner i+1 at (length, 0), corner i+2 at the apex.
+template <class FT>
+void point_from_origin(const Compact_triangle_mesh<FT>& mesh, Index h, const std::array<FT, 3>& b, FT& x, FT& y)
+{
+  const int i = h % 3;
+  x = b[(i + 1) % 3] * mesh.length[h] + b[(i + 2) % 3] * mesh.apex_x[h];
+  y = b[(i + 2) % 3] * mesh.apex_y[h];
+}
+
+// The distance from a point of face f to the corner halfedge h = 3f + i starts at.
+template <class FT>
+FT distance_to_origin(const Compact_triangle_mesh<FT>& mesh, Index h, const std::array<FT, 3>& b)
+{
+  FT x, y;
+  point_from_origin(mesh, h, b, x, y);
+  return CGAL::sqrt(x * x + y * y);
+}
+
+// The same point in the frame of the windows on h (see
+// Compact_triangle_mesh::frame): corner i at (frame.a, 0), corner i+1 at
+// (frame.b, 0), corner i+2 at the apex.
 template <class FT>
 void point_in_halfedge_frame(const Compact_triangle_mesh<FT>& mesh, Index h,
                              const std::array<FT, 3>& b, FT& x, FT& y)
 {
+  if(!mesh.anchored_at_end[h]) { point_from_origin(mesh, h, b, x, y); return; }
   const int i = h % 3;
-  const FT& bb = b[(i + 1) % 3];
-  const FT& bc = b[(i + 2) % 3];
-  x = bb * mesh.length[h] + bc * mesh.apex_x[h];
-  y = bc * mesh.apex_y[h];
+  const typename Compact_triangle_mesh<FT>::Frame fr = mesh.frame(h);
+  x = b[(i + 2) % 3] * fr.cx - b[i] * mesh.length[h];
+  y = b[(i + 2) % 3] * fr.cy;
 }
 
 // As in the pseudo-source classification: a face with a zero apex height
@@ -386,7 +467,7 @@ void for_each_face_holding(const Compact_triangle_mesh<FT>& mesh, Index f, const
       } else {
         if(!(mesh.length[h] > FT(0))) continue;
         FT x, y;
-        point_in_halfedge_frame(mesh, h, bg, x, y);
+        point_from_origin(mesh, h, bg, x, y);
         t = x / mesh.length[h];
         if(t < FT(0) || t > FT(1)) continue;
       }

@@ -40,11 +40,7 @@ void for_each_corner_reached(const Compact_triangle_mesh<FT>& mesh, const Point_
 {
   if(p.is_vertex()) { fn(p.vertex, FT(0)); return; }
   for_each_face_of(mesh, p, [&](Index f, const std::array<FT, 3>& b) {
-    for(Index h = 3 * f; h < 3 * f + 3; ++h) {
-      FT x, y;
-      point_in_halfedge_frame(mesh, h, b, x, y);
-      fn(mesh.origin[h], CGAL::sqrt(x * x + y * y));
-    }
+    for(Index h = 3 * f; h < 3 * f + 3; ++h) fn(mesh.origin[h], distance_to_origin(mesh, h, b));
   });
 }
 

@@ -38,7 +38,8 @@ namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 namespace internal {
 
-// The same window in the frame of the opposite halfedge of an edge of length L.
+// The same window in the frame of the opposite halfedge, where x is L - x
+// (see Compact_triangle_mesh::twin_offset).
 template <class FT>
 void mirror(Window<FT>& w, const FT& L)
 {
@@ -49,8 +50,8 @@ void mirror(Window<FT>& w, const FT& L)
   w.pivot_at_origin = !w.pivot_at_origin;
 }
 
-// Trims `a` and `b`, windows on the two opposite halfedges of an edge of
-// length L, against each other; `a` is mirrored into the frame of `b` for
+// Trims `a` and `b`, windows on the two opposite halfedges of an edge
+// (x is L - x on the other side), against each other; `a` is mirrored into the frame of `b` for
 // the test, and only the ends the trimming moved are moved back (the others
 // stay bit for bit).
 template <class FT, class Comparison>
@@ -88,7 +89,7 @@ public:
 
   // Trims `n`, a window about to go on halfedge h (in the frame of h), and
   // the windows of h's edge against each other.  `opposite` is h's opposite
-  // halfedge (or null_index) and L the edge's length.  Returns false if
+  // halfedge (or null_index), and x on it is L - x on h.  Returns false if
   // nothing of n is left; `trimmed` counts the windows cut or removed.
   template <class Comparison>
   bool trim(Window& n, Index h, Index opposite, const FT& L, Window_arena<FT>& arena, const Comparison& comparison,
@@ -133,7 +134,7 @@ public:
     return true;
   }
 
-  // The window `i` of the arena, `w`, went on halfedge h of an edge of length L (after `trim`).
+  // The window `i` of the arena, `w`, went on halfedge h (x on its opposite is L - x) after `trim`.
   void add(Index i, const Window& w, Index h, Index opposite, const FT& L)
   {
     if(static_cast<std::size_t>(i) >= m_state.size()) m_state.resize(2 * static_cast<std::size_t>(i) + 16, State::gone);
@@ -152,8 +153,7 @@ public:
   bool wants_settling() const { return m_windows > 3 * m_windows_after_settling + 16384; }
 
   // Settles the propagated windows shorter, by the margin, than `bound`
-  // everywhere: no distance from now on is below `bound`.  L gives an
-  // edge's length from its lower halfedge.
+  // everywhere: no distance from now on is below `bound`.
   template <class Comparison>
   void settle(const FT& bound, Window_arena<FT>& arena, const Comparison& comparison)
   {

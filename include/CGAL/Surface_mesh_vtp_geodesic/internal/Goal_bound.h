@@ -45,15 +45,15 @@ struct Goal_bound
   // Whether a path of length d to the vertex v may go on to the goal in time.
   bool admits(Index v, const FT& d) const { return !(d + lower_bound[v] > upper_bound); }
 
-  // Whether some point of w, on a halfedge of length `length` from vertex a
-  // to vertex b (in its frame), may lie on a shortest path to the goal.
-  bool admits(const Window<FT>& w, Index a, Index b, const FT& length) const
+  // Whether some point of w, on a halfedge from vertex a (at x = xa in its
+  // frame) to vertex b (at x = xb), may lie on a shortest path to the goal.
+  bool admits(const Window<FT>& w, Index a, Index b, const FT& xa, const FT& xb) const
   {
     const FT la = lower_bound[a], lb = lower_bound[b];
-    const FT c = (std::min)((std::max)((la - lb + length) / FT(2), w.b0), w.b1);
+    const FT c = (std::min)((std::max)((la - lb + xa + xb) / FT(2), w.b0), w.b1);
     const FT dx = c - w.px;
     const FT d = w.sigma + CGAL::sqrt(dx * dx + w.py * w.py);
-    return !(d + (std::max)(la - c, lb - (length - c)) > upper_bound);
+    return !(d + (std::max)(la - (c - xa), lb - (xb - c)) > upper_bound);
   }
 };
 

@@ -19,22 +19,22 @@ namespace internal {
 
 /*
   Checking with vertices (Case 12, the ICH filter of Xin and Wang 2009), for a
-  window on an output edge from S (x = 0) to E (x = length).  A vertex whose
+  window on an output edge from S (x = s) to E (x = e).  A vertex whose
   current distance is a real path length dominates the window if
-    D(S) + b1 < w(b1)         (then D(S) + x < w(x) on [b0, b1]),
-    D(E) + length - b0 < w(b0),
+    D(S) + b1 - s < w(b1)     (then D(S) + x - s < w(x) on [b0, b1]),
+    D(E) + e - b0 < w(b0),
   or, for the far vertex T of the input edge (every ray of the window crosses
   the segment from T to the window's end next to the vertex the input and
   output edges share), D(T) + |T b| < w(b) at that end b.
 */
 template <class FT, class Margin>
-bool is_dominated_by_vertices(const Window<FT>& w, const FT& length,
+bool is_dominated_by_vertices(const Window<FT>& w, const FT& start_x, const FT& end_x,
                               const FT& d_start, const FT& d_end,
                               const FT& d_far, const FT& far_x, const FT& far_y,
                               bool far_checks_b0, const Margin& margin)
 {
-  if(margin.shorter(d_start + w.b1, w.distance_at_b1())) return true;
-  if(margin.shorter(d_end + (length - w.b0), w.distance_at_b0())) return true;
+  if(margin.shorter(d_start + (w.b1 - start_x), w.distance_at_b1())) return true;
+  if(margin.shorter(d_end + (end_x - w.b0), w.distance_at_b0())) return true;
   const FT b = far_checks_b0 ? w.b0 : w.b1;
   const FT dx = far_x - b;
   const FT fb = far_checks_b0 ? w.distance_at_b0() : w.distance_at_b1();

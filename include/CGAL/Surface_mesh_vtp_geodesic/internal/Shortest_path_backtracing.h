@@ -94,15 +94,16 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
       const Index h = w.halfedge;
       const FT L = mesh.length[h];
       const FT tolerance = FT(relative_vertex_snapping_tolerance()) * L;
-      if(!(w.crossing > tolerance) || !(w.crossing < L - tolerance)) {
-        v = mesh.origin[w.crossing > tolerance ? next_halfedge(h) : h];
+      const FT from_origin = w.crossing - mesh.origin_x(h), to_end = mesh.end_x(h) - w.crossing;
+      if(!(from_origin > tolerance) || !(to_end > tolerance)) {
+        v = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
         walked.push_back(v);
         Event e{Event::Kind::vertex};
         e.vertex = v;
         emit(e);
         break;
       }
-      const FT t = w.crossing / L;
+      const FT t = from_origin / L;
       Event e{Event::Kind::edge_crossing};
       e.halfedge = h;
       e.t = t;
@@ -183,10 +184,8 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, c
       std::array<FT, 3> p = b;
       const FT d = field.best_at_point(f, p).value;
       for(int k = 0; k < 3 && start == null_index; ++k) {
-        FT x, y;
-        point_in_halfedge_frame(mesh, 3 * f + k, b, x, y);
         const Index u = mesh.origin[3 * f + k];
-        if(field.vertex_distance(u) + CGAL::sqrt(x * x + y * y) <= d * one_plus_tie) start = u;
+        if(field.vertex_distance(u) + distance_to_origin(mesh, 3 * f + k, b) <= d * one_plus_tie) start = u;
       }
     }
     std::vector<Index> path;

@@ -148,7 +148,7 @@ public:
     for(int i = 0; i < 3; ++i) {
       const Index h = 3 * f + i, v = m_mesh.origin[h];
       if(!is_skipped(v)) {
-        const FT step = CGAL::sqrt(x[i] * x[i] + y[i] * y[i]), d = m_result.distance[v] + step;
+        const FT step = distance_to_origin(m_mesh, h, b), d = m_result.distance[v] + step;
         if(replaces(d, is_zero_step(step, d), best)) best = vertex_term(d, v, is_zero_step(step, d));
       }
       if(h == excluded_halfedge) continue;

@@ -347,16 +347,17 @@ private:
       update_distance(a, sigma + m_mesh.length[hv], source, error);
       update_distance(b, sigma + m_mesh.length[hb], source, error);
       const Index target = m_mesh.opposite_halfedge[h];
-      const FT L = m_mesh.length[h], ay = m_mesh.apex_y[h];
+      const FT L = m_mesh.length[h];
       if(target == null_index || !(L > FT(0))) continue;
 
+      const typename Mesh::Frame fr = m_mesh.frame(h);
       Window w;
-      w.b0 = FT(0); w.b1 = L;                    // in the frame of target: b -> a
-      w.px = L - m_mesh.apex_x[h]; w.py = -ay;
+      w.b0 = m_mesh.origin_x(target); w.b1 = m_mesh.end_x(target);   // in the frame of target: b -> a
+      w.px = m_mesh.twin_offset(h) - fr.cx; w.py = -fr.cy;
       w.d0 = m_mesh.length[hb]; w.d1 = m_mesh.length[hv];
       w.sigma = sigma;
       w.lineage = lineage;
-      w.k0 = w.k1 = m_mesh.length[hb];          // v on the path b -> v -> a
+      w.k0 = w.k1 = FT(0);                      // v, where the path b -> v -> a bends (see begin_output)
       w.exact0 = w.exact1 = true;
       w.hops = 1;   // about to cross its edge
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
@@ -393,7 +394,7 @@ private:
       FT x, y;
       point_in_halfedge_frame(m_mesh, h, b, x, y);
       const FT L = m_mesh.length[h];
-      const FT to_origin = CGAL::sqrt(x * x + y * y), to_end = CGAL::sqrt((L - x) * (L - x) + y * y);
+      const FT to_origin = distance_to_origin(m_mesh, h, b), to_end = distance_to_origin(m_mesh, next_halfedge(h), b);
       const Index corner = m_mesh.origin[h];
       if(to_origin < m_relative_proximity_tolerance * longest) emit_also_from(corner);
       update_distance(corner, sigma + to_origin, source, error);
@@ -401,8 +402,8 @@ private:
       if(b[(h + 2) % 3] == FT(0) || target == null_index || !(L > FT(0))) continue;   // on this edge, or no face beyond
 
       Window w;
-      w.b0 = FT(0); w.b1 = L;                    // in the frame of target: B -> A
-      w.px = L - x; w.py = -y;
+      w.b0 = m_mesh.origin_x(target); w.b1 = m_mesh.end_x(target);   // in the frame of target: B -> A
+      w.px = m_mesh.twin_offset(h) - x; w.py = -y;
       w.d0 = to_end; w.d1 = to_origin;
       w.sigma = sigma;
       w.lineage = lineage;
@@ -426,7 +427,8 @@ private:
   {
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const Index vc = m_mesh.origin[hp];
-    const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
+    const typename Mesh::Frame fr = m_mesh.frame(h);
+    const FT L = m_mesh.length[h], cx = fr.cx, cy = fr.cy;
     m_state.secondary = m_state.visit_epoch[face_of(h)] != m_state.epoch;
     if(Rules::edge_trimming) drop_removed_windows(list);
     if(m_record)
@@ -479,15 +481,15 @@ private:
       const bool left = side == 0;
       const Index target = left ? left_target : right_target;
       if(target == null_index) continue;
-      begin_output(h, left, target);
+      begin_output(h, fr, left, target);
       std::size_t k = 0;
       for(const std::pair<Index, Pencil>& e : m_visibility) {
         if(e.second == Pencil::none) continue;
         const Window& w = m_state.arena[e.first];
         if(e.second == Pencil::along_line) {
-          // The output edge is the segment [0, cx] (left) or [cx, L] (right) of the line.
-          const FT lo = left ? (std::min)(FT(0), cx) : (std::min)(cx, L);
-          const FT hi = left ? (std::max)(FT(0), cx) : (std::max)(cx, L);
+          // The output edge is the segment [a, cx] (left) or [cx, b] (right) of the line.
+          const FT lo = left ? (std::min)(fr.a, cx) : (std::min)(cx, fr.b);
+          const FT hi = left ? (std::max)(fr.a, cx) : (std::max)(cx, fr.b);
           const FT x0 = (std::max)(w.b0, lo), x1 = (std::min)(w.b1, hi);
           if(x1 > x0) emit_part(w, x0, x1, false, true);
           continue;
@@ -566,41 +568,50 @@ private:
     }
   }
 
-  // The output frame of the left (AC, origin A) or right (CB, origin C) edge
-  // of the face of h, expressed as a rigid motion of the frame of h; the
-  // output goes on to `target`, the halfedge opposite to that edge.
-  void begin_output(Index h, bool left, Index target)
+  // The output frame of the left (AC) or right (CB) edge of the face of h,
+  // that of `target`, the halfedge opposite to that edge (its origin at
+  // either end, see Compact_triangle_mesh::frame), expressed as a rigid
+  // motion of the frame of h.  The directions are read off the layouts of
+  // the halfedges from A and from B, never from the difference of two
+  // coordinates: (L - cx) / |CB| would lose every digit when CB is far
+  // shorter than L (a needle's tip).  Nothing crosses an input edge of length 0.
+  //
+  // A ray's key is where it entered the face along the path of the two
+  // other edges, measured from the vertex they share (B for the left
+  // output, A for the right one): exact there in a frame measured from it.
+  void begin_output(Index h, const typename Mesh::Frame& fr, bool left, Index target)
   {
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
-    const FT L = m_mesh.length[h], cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
+    const FT L = m_mesh.length[h];
     const Index va = m_mesh.origin[h], vb = m_mesh.origin[hn], vc = m_mesh.origin[hp];
+    const bool from_end = m_mesh.anchored_at_end[target];
     const std::vector<FT>& D = *m_distance;
     Output_frame& o = m_frame;
     o.left = left;
     o.target = target;
     if(left) {
       o.length = m_mesh.length[hp];
-      o.ox = FT(0); o.oy = FT(0);
-      o.ux = cx / o.length; o.uy = cy / o.length;
-      o.key_offset = FT(0);
+      // From A (or C) along AC.
+      if(from_end) { o.ox = fr.cx; o.oy = fr.cy; } else { o.ox = fr.a; o.oy = FT(0); }
+      o.ux = m_mesh.apex_x[h] / o.length; o.uy = m_mesh.apex_y[h] / o.length;
+      o.key_origin = fr.b;
       o.start_vertex = va; o.end_vertex = vc;
       o.d_start = D[va]; o.d_end = D[vc]; o.d_far = D[vb];
-      to_output(L, FT(0), o.far_x, o.far_y);
     } else {
       o.length = m_mesh.length[hn];
-      o.ox = cx; o.oy = cy;
-      // The direction from C to B is (cos, -sin) of the angle at B, read
-      // off the layout of the halfedge from B: (L - cx) / |CB| would lose
-      // every digit when CB is far shorter than L (a needle's tip).  Nothing
-      // crosses an input edge of length 0.
+      // From C (or B) along CB.
+      if(from_end) { o.ox = fr.b; o.oy = FT(0); } else { o.ox = fr.cx; o.oy = fr.cy; }
       o.ux = L > FT(0) ? m_mesh.apex_x[hn] / L : FT(1); o.uy = L > FT(0) ? -m_mesh.apex_y[hn] / L : FT(0);
-      o.key_offset = m_mesh.length[hp];
+      o.key_origin = fr.a;
       o.start_vertex = vc; o.end_vertex = vb;
       o.d_start = D[vc]; o.d_end = D[vb]; o.d_far = D[va];
-      to_output(FT(0), FT(0), o.far_x, o.far_y);
     }
+    to_output(o.key_origin, FT(0), o.far_x, o.far_y);   // the far input vertex
+    o.start_x = from_end ? -o.length : FT(0);   // the target's origin_x() and end_x()
+    o.end_x = from_end ? FT(0) : o.length;
     o.min_length = m_relative_length_tolerance * o.length;
-    o.input_length = L;
+    o.input_a = fr.a;
+    o.input_b = fr.b;
     m_output.clear();
   }
 
@@ -619,9 +630,9 @@ private:
     FT ex, ey;
     to_output(x, FT(0), ex, ey);
     const FT den = ey - qy;
-    if(!(den > FT(0))) return m_frame.left ? m_frame.length : FT(0);
+    if(!(den > FT(0))) return m_frame.left ? m_frame.end_x : m_frame.start_x;
     const FT s = qx + (ex - qx) * (-qy) / den;
-    return (std::min)((std::max)(s, FT(0)), m_frame.length);
+    return (std::min)((std::max)(s, m_frame.start_x), m_frame.end_x);
   }
 
   // Propagates the rays of w entering at [x0, x1] onto the output edge, then
@@ -656,23 +667,23 @@ private:
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
     n.lineage = w.lineage;
-    const FT apex_param = o.left ? o.length : FT(0);
+    const FT apex_param = o.left ? o.end_x : o.start_x;
     FT s0, s1;
     if(along_line) {
       FT y;
       to_output(x0, FT(0), s0, y);
       to_output(x1, FT(0), s1, y);
-      s0 = (std::min)((std::max)(s0, FT(0)), o.length);
-      s1 = (std::min)((std::max)(s1, FT(0)), o.length);
+      s0 = (std::min)((std::max)(s0, o.start_x), o.end_x);
+      s1 = (std::min)((std::max)(s1, o.start_x), o.end_x);
     } else {
       // A ray through the apex C, or through the vertex the input and output
       // edges share, ends exactly at that end of the output edge: computing
       // it intersects two lines through that vertex, which is ill-conditioned
       // when the pseudo-source lies close to the output edge's line.
-      const bool s0_at_end = o.left ? x0 == FT(0) : ends_at_apex;
-      const bool s1_at_end = o.left ? ends_at_apex : x1 == o.input_length;
-      s0 = s0_at_end ? (o.left ? FT(0) : apex_param) : output_parameter(n.px, n.py, x0);
-      s1 = s1_at_end ? (o.left ? apex_param : o.length) : output_parameter(n.px, n.py, x1);
+      const bool s0_at_end = o.left ? x0 == o.input_a : ends_at_apex;
+      const bool s1_at_end = o.left ? ends_at_apex : x1 == o.input_b;
+      s0 = s0_at_end ? (o.left ? o.start_x : apex_param) : output_parameter(n.px, n.py, x0);
+      s1 = s1_at_end ? (o.left ? apex_param : o.end_x) : output_parameter(n.px, n.py, x1);
     }
     n.b0 = (std::min)(s0, s1);
     n.b1 = (std::max)(s0, s1);
@@ -684,16 +695,16 @@ private:
       // carries them on (a path bent there is longer by the square of the
       // window's width).
       const FT near = m_relative_proximity_tolerance * o.length;
-      if(n.b0 < near) emit_also_from(o.start_vertex);
-      if(n.b1 > o.length - near) emit_also_from(o.end_vertex);
+      if(n.b0 - o.start_x < near) emit_also_from(o.start_vertex);
+      if(o.end_x - n.b1 < near) emit_also_from(o.end_vertex);
       return;
     }
-    n.k0 = o.key_offset + x0;
-    n.k1 = o.key_offset + x1;
+    n.k0 = x0 - o.key_origin;
+    n.k1 = x1 - o.key_origin;
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
     if(Rules::checking_with_vertices &&
-       is_dominated_by_vertices(n, o.length, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
+       is_dominated_by_vertices(n, o.start_x, o.end_x, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
       ++m_stats->pruned_vertex_check;
       return;
     }
@@ -730,7 +741,7 @@ private:
   bool survives_trimming(Window& n, Index target)
   {
     std::size_t& trimmed = m_stats->pruned_edge_trimming;
-    if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.length[target], m_state.arena, m_margin, trimmed))
+    if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, m_margin, trimmed))
       return false;
     for(std::size_t k = 0; k < m_output.size();) {
       const FT b0 = m_output[k].b0, b1 = m_output[k].b1, n0 = n.b0, n1 = n.b1;
@@ -765,7 +776,7 @@ private:
   // A search towards one point: w, on halfedge h, carries no path that reaches it in time.
   bool misses_goal(const Window& w, Index h) const
   {
-    return m_goal && !m_goal->admits(w, m_mesh.origin[h], m_mesh.origin[next_halfedge(h)], m_mesh.length[h]);
+    return m_goal && !m_goal->admits(w, m_mesh.origin[h], m_mesh.origin[next_halfedge(h)], m_mesh.origin_x(h), m_mesh.end_x(h));
   }
 
   // The pairwise check of Rules 2 and 3, or, for two windows that overlap,
@@ -816,7 +827,7 @@ private:
     for(const Window& w : m_output) {
       m_state.arena.push_back(incoming, w);
       if(Rules::edge_trimming)
-        m_state.edge_windows.add(incoming.tail, w, target, m_mesh.opposite_halfedge[target], m_mesh.length[target]);
+        m_state.edge_windows.add(incoming.tail, w, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target));
     }
     m_output.clear();
 
@@ -861,7 +872,8 @@ private:
   // the queue: the order only matters for speed).
   void push_face(Index h, const Window_list& incoming)
   {
-    const FT cx = m_mesh.apex_x[h], cy = m_mesh.apex_y[h];
+    const typename Mesh::Frame fr = m_mesh.frame(h);
+    const FT cx = fr.cx, cy = fr.cy;
     FT key = infinity();
     for(Index i = incoming.head; i != null_index; i = m_state.arena[i].next) {
       const Window& w = m_state.arena[i];
@@ -913,9 +925,11 @@ private:
   {
     bool left;
     Index target;               // the halfedge the output goes to
-    FT length, min_length, input_length;
+    FT length, min_length;
+    FT start_x, end_x;          // the output edge's ends in the output frame
+    FT input_a, input_b;        // the input edge's ends in the input frame
     FT ox, oy, ux, uy;          // origin and x axis of the output frame in the input frame
-    FT key_offset;              // position of the input edge on the boundary path
+    FT key_origin;              // where keys count from, in the input frame
     Index start_vertex, end_vertex;   // the output edge's ends
     FT d_start, d_end, d_far;   // distances at the output edge's ends and the far input vertex
     FT far_x, far_y;            // the far input vertex in the output frame
