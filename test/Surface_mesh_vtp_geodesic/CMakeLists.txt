@@ -83,7 +83,7 @@ if(TARGET vtp_geodesic_distances)
       ply_binary_list_huge ply_binary_index_out_of_range ply_binary_index_negative ply_index_fraction ply_index_overflow
       ply_binary_trailing ply_nul_element_name stl_binary_count_2e9 stl_binary_nan stl_ascii_inf obj_index_overflow obj_index_fraction
       obj_index_zero obj_index_out_of_range obj_nan obj_vertex_junk obj_vertex_too_many
-      edge_too_short_to_square lost_precision)
+      edge_too_short_to_square needles_across_their_long_edge)
   set(SMVG_CLI_CASES missing_file non_triangle non_manifold source_out_of_range source_negative
                      face_out_of_range barycentric_negative barycentric_sum edge_out_of_range
                      edge_parameter source_syntax target_out_of_range path_without_output isolines_without_output

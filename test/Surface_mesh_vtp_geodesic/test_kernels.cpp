@@ -119,29 +119,143 @@ TEST(High_precision, agrees_with_the_double_models_and_smsp)
   }
 }
 
-// Found by fuzzing: a fan of faces 3.6e17 long around a cluster 60 across.  With double the
-// points near the faces' short ends are below the resolution of their long edges' frames,
-// and the distances came out about 20 % short, below the straight line; propagate() now
-// reports that rather than return them.  512-bit Gmpfr answers the mesh (its distances, as
-// every path's, at least the straight line; long double agrees to 1e-3 only).
+// Found by fuzzing: a fan of faces 3.6e17 long round a cluster 60 across.  Measured
+// from the fan's far vertex, its edges placed the cluster's points to within about 64,
+// and the distances came out 20 % short, below the straight line (propagate() threw).
+// Measured from their ends in the cluster (Compact_triangle_mesh::frame), they keep
+// every digit: double agrees with 512-bit Gmpfr to rounding, relative to each distance.
+TEST(High_precision, a_fan_of_faces_1e16_times_longer_than_the_cluster_it_surrounds)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/long_fan_round_a_cluster.off", m), Load_status::ok);
+  const vertex_descriptor s(0), far(2);
+  std::vector<double> epick;
+  ASSERT_NO_THROW(epick = distances_with_kernel<K>(m, s));
+  const Gmpfr_precision precision(512);
+  const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(m, s));
+  EXPECT_NEAR(mpfr[std::size_t(far)], 96.350655140197304, 1e-12 * 96.35);
+  for(vertex_descriptor v : vertices(m)) {
+    EXPECT_NEAR(epick[std::size_t(v)], mpfr[std::size_t(v)], 1e-14 * mpfr[std::size_t(v)]) << v;
+    EXPECT_GE(mpfr[std::size_t(v)], std::sqrt(CGAL::squared_distance(m.point(v), m.point(s))) * (1 - 1e-15)) << v;
+  }
+}
+
+// The limit of double: two needles 2e17 long glued along their long edge, their
+// apexes 24 apart across its middle.  No frame from a vertex of the edge places
+// them to better than 16, and the distance between them comes out 20 for 24.4,
+// below the straight line: propagate() reports that rather than return it.
+// 512-bit Gmpfr answers the mesh.
 TEST(High_precision, distances_below_the_straight_line_are_reported)
 {
   Mesh m;
-  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/lost_precision.off", m), Load_status::ok);
-  const vertex_descriptor s(0), far(2);
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/needles_across_their_long_edge.off", m), Load_status::ok);
+  const vertex_descriptor s(0), across(3);
   CGAL::Surface_mesh_vtp_geodesic<Mesh> g(m);
   g.add_source(s);
   EXPECT_THROW(g.propagate(), std::runtime_error);
   EXPECT_FALSE(g.is_up_to_date());
-  EXPECT_THROW(g.distance(far), std::logic_error);
+  EXPECT_THROW(g.distance(across), std::logic_error);
   const vertex_descriptor one[] = { s };
   EXPECT_THROW(g.distance_matrix(one), std::runtime_error);
 
   const Gmpfr_precision precision(512);
   const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(m, s));
-  EXPECT_NEAR(mpfr[std::size_t(far)], 96.350655140197304, 1e-12 * 96.35);
-  for(vertex_descriptor v : vertices(m))
-    EXPECT_GE(mpfr[std::size_t(v)], std::sqrt(CGAL::squared_distance(m.point(v), m.point(s))) * (1 - 1e-15)) << v;
+  EXPECT_NEAR(mpfr[std::size_t(across)], std::sqrt(14. * 14. + 20. * 20.), 1e-14 * 24.4);   // flat: the straight line
+}
+
+// The class of the mesh above: a jittered n x n grid about 10 apart, its border
+// fanned out to one, two or three vertices 1e4 to 1e18 away in random directions,
+// from a random grid vertex.  Before the frames were measured from the fine end of
+// such edges, 61 of 200 of these were wrong in double by 4e-9 (at 1e9) to 7 % (at
+// 1e16) and 9 were refused; each distance now agrees with Gmpfr to rounding.
+Mesh grid_with_long_fans(std::mt19937& generator, vertex_descriptor& source, double& far)
+{
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int n = 3 + int(generator() % 3);
+  far = std::pow(10., 4 + int(generator() % 15));
+  Mesh m;
+  std::vector<vertex_descriptor> grid;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+      grid.push_back(m.add_vertex(Point_3(10 * i + 3 * u(generator), 10 * j + 3 * u(generator), 5 * u(generator))));
+  for(int j = 0; j + 1 < n; ++j)
+    for(int i = 0; i + 1 < n; ++i) {
+      const vertex_descriptor a = grid[j * n + i], b = grid[j * n + i + 1], c = grid[(j + 1) * n + i + 1], d = grid[(j + 1) * n + i];
+      m.add_face(a, b, c);
+      m.add_face(a, c, d);
+    }
+  std::vector<vertex_descriptor> border;   // counterclockwise
+  for(int i = 0; i < n - 1; ++i) border.push_back(grid[i]);
+  for(int j = 0; j < n - 1; ++j) border.push_back(grid[j * n + n - 1]);
+  for(int i = n - 1; i > 0; --i) border.push_back(grid[(n - 1) * n + i]);
+  for(int j = n - 1; j > 0; --j) border.push_back(grid[j * n]);
+  const std::size_t fans = 1 + generator() % 3, nb = border.size();
+  for(std::size_t k = 0; k < fans; ++k) {
+    const Vector_3 direction(u(generator), u(generator), u(generator));
+    const vertex_descriptor apex = m.add_vertex(Point_3(20, 20, 0) + direction * (far / std::sqrt(direction.squared_length())));
+    for(std::size_t i = k * nb / fans; i < (k + 1) * nb / fans; ++i) m.add_face(border[(i + 1) % nb], border[i], apex);
+  }
+  source = grid[generator() % grid.size()];
+  return m;
+}
+
+TEST(High_precision, grids_with_fans_of_long_faces_keep_every_digit)
+{
+  const Gmpfr_precision precision(512);
+  std::mt19937 generator(11);
+  for(int trial = 0; trial < 30; ++trial) {
+    vertex_descriptor s;
+    double far;
+    const Mesh m = grid_with_long_fans(generator, s, far);
+    std::vector<double> epick;
+    ASSERT_NO_THROW(epick = distances_with_kernel<K>(m, s)) << "trial " << trial;
+    const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(m, s));
+    for(vertex_descriptor v : vertices(m))
+      EXPECT_NEAR(epick[std::size_t(v)], mpfr[std::size_t(v)], 1e-14 * mpfr[std::size_t(v)])
+        << "trial " << trial << " (fans " << far << " long), vertex " << v;
+  }
+}
+
+// Every edge measured from its end with the shorter edges, whatever its length
+// (a frame anchor ratio of 1, where the default switches at 64): the frames from
+// the end, the mirrors between them and the keys from the shared vertex run on
+// ordinary meshes.  Distances, point queries and paths agree with the default
+// frames' to rounding, and with SMSP.
+struct Anchored_everywhere_traits : CGAL::Surface_mesh_vtp_geodesic_traits<K>
+{
+  static double frame_anchor_ratio() { return 1; }
+};
+
+TEST(Frame_anchors, measuring_every_edge_from_its_finer_end_changes_no_distance)
+{
+  for(const char* name : { "elephant.off", "mushroom.off", "degtri_sliding.off", "b9_mesh.off", "cheese.off" }) {
+    std::shared_ptr<const Mesh> m = cached_cgal_mesh(name);
+    ASSERT_TRUE(m) << name;
+    const vertex_descriptor s = first_non_isolated_vertex(*m);
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, Anchored_everywhere_traits> anchored(*m);
+    CGAL::Surface_mesh_vtp_geodesic<Mesh> reference(*m);
+    anchored.add_source(s);
+    anchored.propagate();
+    reference.add_source(s);
+    reference.propagate();
+    const double diagonal = bbox_diagonal(*m);
+    EXPECT_TRUE(distances_match(vertex_distances(anchored, *m), vertex_distances(reference, *m), 1e-13 * diagonal)) << name;
+    EXPECT_TRUE(distances_match(vertex_distances(anchored, *m), smsp_distances(*m, s), 1e-12 * diagonal)) << name;
+    std::mt19937 generator(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    for(int k = 0; k < 20; ++k) {
+      const Mesh::Face_index f(unsigned(generator() % num_faces(*m)));
+      const double a = u(generator), b = (1 - a) * u(generator);
+      const CGAL::Surface_mesh_vtp_geodesic<Mesh>::Face_location location(f, {{a, b, 1 - a - b}});
+      const double d = anchored.distance(location), e = reference.distance(location);
+      if(std::isfinite(e)) EXPECT_NEAR(d, e, 1e-13 * diagonal) << name << " face " << f;
+      else EXPECT_EQ(d, e) << name << " face " << f;   // another component
+      const vertex_descriptor v(unsigned(generator() % num_vertices(*m)));
+      std::vector<Point_3> path;
+      anchored.shortest_path_points_to_source_points(v, std::back_inserter(path));
+      if(std::isfinite(anchored.distance(v))) EXPECT_NEAR(polyline_length(path), anchored.distance(v), 1e-9 * diagonal) << name << " vertex " << v;
+    }
+  }
 }
 
 // The tolerances are set for double and scale with the precision of FT (the

@@ -131,16 +131,22 @@ write("obj_nan.obj", obj(TET_POINTS, TET_FACES).replace("v -1.0 1.0 -1.0", "v -1
 # Edges of length 1 in a mesh 1e200 across: their squares relative to its size would underflow.
 write("edge_too_short_to_square.off", off([(0, 0, 0), (1, 0, 0), (0, 1, 0), (1e200, 0, 0)], [(0, 1, 2), (1, 3, 2)]))
 # Found by fuzzing (an OBJ with junk on its vertex lines): a fan of faces 3.6e17 long around a cluster
-# 60 across; with double the distances came out 20 % short of MPFR's, below the straight line.
-LOST_PRECISION_POINTS = [
+# 60 across; with double the distances came out 20 % short of MPFR's, below the straight line, until
+# such edges were measured from their ends in the cluster.
+LONG_FAN_POINTS = [
     (42.955100000020003, 34.579099994907004, 10.841098785), (43.258897859809998, 34.808495441829997, 10.833141261530001),
     (43.011157279560003, 68.692079874719994, 10.836392459340001), (43.0896664833, 54.624109919710001, 10.817997400019999),
     (43.048813420400002, 34.48220500395, 10.816795812960001), (42.755100000002003, 34.691039937355001, 10.83639245),
     (43.258897859809998, 3.4808945441829997, 10.833141263530001), (46.011157206750902, 0.39462079874709999, 10.836392459240001),
     (43.0896664833, 3420461.9919710001, 10001), (42.955100000002005, 5.5790999997400021, 10.841098785),
     (43.258897859809998, 3.6480894544183002e+17, 10.833141263530001), (43.011157206750902, 7, 9)]
-LOST_PRECISION_FACES = [(4, 1, 6), (6, 2, 3), (5, 8, 6), (10, 4, 6), (11, 10, 7), (10, 0, 4), (6, 8, 7), (10, 6, 7),
+LONG_FAN_FACES = [(4, 1, 6), (6, 2, 3), (5, 8, 6), (10, 4, 6), (11, 10, 7), (10, 0, 4), (6, 8, 7), (10, 6, 7),
                         (10, 11, 9), (3, 5, 6)]
-write("lost_precision.off", off(LOST_PRECISION_POINTS, LOST_PRECISION_FACES))
+write("long_fan_round_a_cluster.off", off(LONG_FAN_POINTS, LONG_FAN_FACES))
+# Two needles 2e17 long glued along their long edge, their apexes 24 apart across its middle: no frame from
+# a vertex places them to better than 16, and the distance between them comes out 20 for 24.4, below the
+# straight line: refused.
+write("needles_across_their_long_edge.off",
+      off([(7, 10, 0), (-1e17, 0, 0), (1e17, 0, 0), (-7, -10, 0)], [(1, 2, 0), (2, 1, 3)]))
 write("obj_vertex_junk.obj", obj(TET_POINTS, TET_FACES).replace("v -1.0 1.0 -1.0", "v -1.0 1.0 -1.0 x1"))
 write("obj_vertex_too_many.obj", obj(TET_POINTS, TET_FACES).replace("v -1.0 1.0 -1.0", "v -1.0 1.0 -1.0 1 2"))
