@@ -163,6 +163,41 @@ TEST(High_precision, distances_below_the_straight_line_are_reported)
   EXPECT_NEAR(mpfr[std::size_t(across)], std::sqrt(14. * 14. + 20. * 20.), 1e-14 * 24.4);   // flat: the straight line
 }
 
+// Below that, what double allows: two needles sharing their long edge AB (about 1
+// long, in a random direction), their apexes 1e-3 to 1e-15 from it and as close to
+// each other, across it anywhere along it (some folded out of the plane).  A window
+// on AB is placed to the rounding of AB's frame, about 1e-16 of its length, as are
+// the apexes by the input's own rounding: the distance between the apexes is that
+// of apexes moved by a unit in the last place of their coordinates, to within 4
+// ulps of |AB| absolute (relative, up to 1e-3 at the thinnest needles).
+TEST(High_precision, distances_across_needles_are_exact_to_the_rounding_of_their_long_edge)
+{
+  const Gmpfr_precision precision(512);
+  std::mt19937 generator(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for(int trial = 0; trial < 100; ++trial) {
+    Vector_3 e(u(generator), u(generator), u(generator)), n(u(generator), u(generator), u(generator));
+    e = e / std::sqrt(e.squared_length());
+    n = n - (n * e) * e;
+    n = n / std::sqrt(n.squared_length());
+    const Vector_3 z = CGAL::cross_product(e, n);
+    const double h = std::pow(10., -3 - 12 * (u(generator) + 1) / 2), x = 0.5 + 0.45 * u(generator);
+    const Point_3 a(u(generator), u(generator), u(generator)), b = a + e;
+    Mesh m;
+    const vertex_descriptor va = m.add_vertex(a), vb = m.add_vertex(b);
+    const vertex_descriptor c1 = m.add_vertex(a + x * e + h * n);
+    const vertex_descriptor c2 = m.add_vertex(a + (x + h * u(generator)) * e - h * (1.5 + u(generator)) * n + (trial % 2 ? h * u(generator) * z : Vector_3(0, 0, 0)));
+    m.add_face(va, vb, c1);
+    m.add_face(vb, va, c2);
+    std::vector<double> epick;
+    ASSERT_NO_THROW(epick = distances_with_kernel<K>(m, c1)) << "trial " << trial;
+    const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(m, c1));
+    const double ulp_of_edge = std::sqrt(CGAL::squared_distance(m.point(va), m.point(vb))) * std::numeric_limits<double>::epsilon();
+    for(vertex_descriptor v : vertices(m))
+      EXPECT_NEAR(epick[std::size_t(v)], mpfr[std::size_t(v)], 4 * ulp_of_edge) << "trial " << trial << " (needles " << h << " thin), vertex " << v;
+  }
+}
+
 // The class of the mesh above: a jittered n x n grid about 10 apart, its border
 // fanned out to one, two or three vertices 1e4 to 1e18 away in random directions,
 // from a random grid vertex.  Before the frames were measured from the fine end of
