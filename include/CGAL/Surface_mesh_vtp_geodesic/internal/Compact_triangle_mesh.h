@@ -90,11 +90,15 @@ struct Compact_triangle_mesh
   }
   FT origin_x(Index h) const { return anchored_at_end[h] ? -length[h] : FT(0); }
   FT end_x(Index h) const { return anchored_at_end[h] ? FT(0) : length[h]; }
-  FT twin_offset(Index h) const
+  // Whether both sides of h's edge measure from one of its ends, the fine
+  // end of a long edge: positions there are known relative to their own
+  // size, elsewhere to the edge's length.
+  bool is_measured_from_its_fine_end(Index h) const
   {
     const Index o = opposite_halfedge[h];
-    return anchored_at_end[h] || (o != null_index && anchored_at_end[o]) ? FT(0) : length[h];
+    return anchored_at_end[h] || (o != null_index && anchored_at_end[o]);
   }
+  FT twin_offset(Index h) const { return is_measured_from_its_fine_end(h) ? FT(0) : length[h]; }
 
   // Per vertex: the halfedges leaving it (one per incident face corner).
   std::vector<Index> corner_begin;
@@ -194,8 +198,16 @@ struct Compact_triangle_mesh
       halfedge_descriptor h = first_halfedge[numbering.input_face[fi]];
       for(int k = 0; k < 3; ++k, h = next(h, tm)) {
         const Index ih = 3 * fi + k;
-        typename Traits::Triangle_layout_2 l =
-          layout(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)), length_scale);
+        const auto& p = get(vpm, source(h, tm));
+        const auto& q = get(vpm, target(h, tm));
+        typename Traits::Triangle_layout_2 l = layout(p, q, get(vpm, target(next(h, tm), tm)), length_scale);
+        // Length 0 between distinct points: its square underflowed beside
+        // the face's other edges.
+        if(!(l.length > FT(0)) && p != q) {
+          double d = 0;
+          for(int i = 0; i < 3; ++i) d = (std::max)(d, std::abs(CGAL::to_double(p[i]) - CGAL::to_double(q[i])));
+          throw_edge_too_short_to_square(d * CGAL::to_double(length_scale));
+        }
         length[ih] = l.length;
         apex_x[ih] = l.apex_x;
         apex_y[ih] = l.apex_y;
@@ -268,18 +280,22 @@ private:
   // The propagation squares lengths and distances.  The mesh being scaled to
   // about 1 across, an edge shorter than the shortest length with a normal
   // square (2^-511 of the mesh for double) would have its square, and the
-  // distances near it, lost to underflow: refused (length 0 is fine).
+  // distances near it, lost to underflow: refused (length 0 is fine between
+  // coincident points; between distinct ones, the layout refuses it).
   void refuse_edges_too_short_to_square() const
   {
     const double shortest = shortest_length_with_a_normal_square<FT>();
     for(const FT& l : length)
-      if(l > FT(0) && CGAL::to_double(l) < shortest) {
-        char message[200];
-        std::snprintf(message, sizeof message,
-                      "Surface_mesh_vtp_geodesic: an edge is about %.3g of the mesh's size, less than the %.3g "
-                      "whose square the number type holds (zero-length edges are accepted)", CGAL::to_double(l), shortest);
-        throw std::invalid_argument(message);
-      }
+      if(l > FT(0) && CGAL::to_double(l) < shortest) throw_edge_too_short_to_square(CGAL::to_double(l));
+  }
+
+  [[noreturn]] static void throw_edge_too_short_to_square(double l)
+  {
+    char message[200];
+    std::snprintf(message, sizeof message,
+                  "Surface_mesh_vtp_geodesic: an edge is about %.3g of the mesh's size, less than the %.3g "
+                  "whose square the number type holds (zero-length edges are accepted)", l, shortest_length_with_a_normal_square<FT>());
+    throw std::invalid_argument(message);
   }
 
   // The power of two of `length_scale`, from the coordinates of the faces'

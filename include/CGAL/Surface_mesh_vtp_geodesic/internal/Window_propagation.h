@@ -359,6 +359,7 @@ private:
       w.lineage = lineage;
       w.k0 = w.k1 = FT(0);                      // v, where the path b -> v -> a bends (see begin_output)
       w.exact0 = w.exact1 = true;
+      mind_a_source_on_the_edge(w, m_relative_proximity_tolerance, m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : L);
       w.hops = 1;   // about to cross its edge
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
@@ -637,6 +638,30 @@ private:
 
   // Propagates the rays of w entering at [x0, x1] onto the output edge, then
   // checks the new window with vertices and against the list (Rule 2).
+  // A pencil whose source lies on its edge's line, beside or on its
+  // interval, to within rounding (`relative` times the larger of the
+  // source's position and `length`: the edge's, or 0 for a long edge
+  // measured from its fine end, where positions are known relative to
+  // themselves; a source inside an edge, as next to
+  // zero-area faces, seen through the faces beyond) sends rays every way
+  // from there: the direction through a point of the edge turns by a wide
+  // angle over an ulp of its position.  Two things follow.  Its rays cross
+  // at rounding-level lengths, so their keys say nothing: the full range,
+  // which only the pointwise tests use.  And a gap of a few ulps left by
+  // rounding between two windows of that source would leave a wide fan of
+  // directions out for good, so a window with the source's foot that close
+  // beside it takes the foot in: the paths it adds are longer than ones
+  // through its interval by at most twice that distance.
+  static void mind_a_source_on_the_edge(Window& w, const FT& relative, const FT& length)
+  {
+    const FT near = relative * (std::max)(CGAL::abs(w.px), length);
+    if(!(w.py < FT(0)) || -w.py > near || w.px < w.b0 - near || w.px > w.b1 + near) return;
+    if(w.px < w.b0) { w.b0 = w.px; w.d0 = -w.py; }
+    else if(w.px > w.b1) { w.b1 = w.px; w.d1 = -w.py; }
+    w.k0 = -infinity(); w.k1 = infinity();
+    w.exact0 = w.exact1 = false;
+  }
+
   void emit_part(const Window& w, const FT& x0, const FT& x1, bool ends_at_apex, bool along_line = false)
   {
     const Output_frame& o = m_frame;
@@ -701,6 +726,7 @@ private:
     }
     n.k0 = x0 - o.key_origin;
     n.k1 = x1 - o.key_origin;
+    mind_a_source_on_the_edge(n, m_relative_proximity_tolerance, m_mesh.is_measured_from_its_fine_end(o.target) ? FT(0) : o.length);
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
     if(Rules::checking_with_vertices &&
