@@ -42,8 +42,12 @@ struct Path_event
 enum class Walk_outcome { reached, unreachable, dead_end };
 
 // The walk from b in f to a source, each step to the smallest term; the
-// events go to `events`.  A dead end: no term left, or more steps than a
-// shortest path needs.
+// events go to `events`.  A dead end: no term left, more steps than a
+// shortest path needs, or a step to a point whose smallest term is longer
+// than what the step left (the window that led there is not where rounding
+// put its parent: on needles and slivers; the path would be longer than
+// the distance).  Merged windows give terms to within their error bounds:
+// an approximate walk is not held to that.
 template <class FT>
 Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, std::array<FT, 3> b,
                               std::vector<Path_event<FT> >& events)
@@ -64,6 +68,8 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   std::vector<Index> walked;     // the vertices passed
   if(v != null_index) walked.push_back(v);
   const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;
+  const FT slack = FT(1000) * field.tie() * start;
+  FT left = start;               // the distance the steps so far leave to walk
   for(std::size_t step = 0; step < max_steps; ++step) {
     Witness w;
     if(v != null_index) {
@@ -72,6 +78,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     } else {
       w = field.best_in_face(f, b, excluded, null_index, walked);
     }
+    if(w.kind != Witness::Kind::none && w.value > left + slack && !field.is_approximate()) return Walk_outcome::dead_end;
     switch(w.kind) {
     case Witness::Kind::none:
       return Walk_outcome::dead_end;
@@ -84,6 +91,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     }
     case Witness::Kind::vertex: {
       v = w.vertex;
+      left = field.vertex_distance(v);
       walked.push_back(v);
       Event e{Event::Kind::vertex};
       e.vertex = v;
@@ -97,6 +105,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
       const FT from_origin = w.crossing - mesh.origin_x(h), to_end = mesh.end_x(h) - w.crossing;
       if(!(from_origin > tolerance) || !(to_end > tolerance)) {
         v = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
+        left = field.vertex_distance(v);
         walked.push_back(v);
         Event e{Event::Kind::vertex};
         e.vertex = v;
@@ -104,6 +113,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
         break;
       }
       const FT t = from_origin / L;
+      left = w.value_at_crossing;
       Event e{Event::Kind::edge_crossing};
       e.halfedge = h;
       e.t = t;

@@ -60,6 +60,7 @@ struct Distance_witness
   Index vertex = null_index;     // vertex: the corner of the face, or a vertex inside one of its edges
   bool zero_step = false;        // vertex: at the same point (a zero-length edge, a pinch's copy, up to rounding)
   FT crossing = FT(0);           // window: where the path crosses that halfedge, from its origin
+  FT value_at_crossing = FT(0);  // window: the distance it gives there
   Index source = null_index;     // the source the path comes from
   std::array<FT, 3> source_barycentric{};   // kind == source: the source point in the face
 };
@@ -85,6 +86,7 @@ public:
     }
     std::sort(m_face_sources.begin(), m_face_sources.end(),
               [](const Face_source& a, const Face_source& b) { return std::get<0>(a) < std::get<0>(b); });
+    for(const FT& e : result.error_bound) if(e > FT(0)) m_approximate = true;
   }
 
   const Mesh& mesh() const { return m_mesh; }
@@ -97,6 +99,9 @@ public:
   const FT& exact_bound() const { return m_result.exact_bound; }
   // Relative: terms this close are tied (64 ulps of FT).
   const FT& tie() const { return m_tie; }
+  // Whether windows were merged (Surazhsky et al. 2005, Section 4): terms
+  // are then distances to within the error bounds, not exact ones.
+  bool is_approximate() const { return m_approximate; }
 
   // A finite distance within the bound of a bounded or targeted propagation.
   bool is_exact(const FT& d) const { return d < internal::infinity<FT>() && d <= exact_bound(); }
@@ -159,7 +164,11 @@ public:
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
         if(through_vertex && !(CGAL::abs(c - x[i]) > at_the_vertex)) return;
-        if(replaces(d, false, best)) { best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source; }
+        if(replaces(d, false, best)) {
+          best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source;
+          const FT dc = c - r.px;
+          best.value_at_crossing = r.sigma + CGAL::sqrt(dc * dc + r.py * r.py);
+        }
       });
     }
     m_mesh.for_each_vertex_on_an_edge_of(f, [&](const typename Mesh::Vertex_on_edge& e) {
@@ -269,6 +278,7 @@ private:
   std::vector<unsigned char> m_is_vertex_source;
   std::vector<Face_source> m_face_sources;
   FT m_tie;   // relative: terms this close are tied
+  bool m_approximate = false;
 };
 
 } // namespace internal
