@@ -311,6 +311,65 @@ TEST(Zero_area_faces, mixed_degenerate_squares)
   }
 }
 
+// Found by a sweep of random flat unit squares with T-junctions closed by
+// slivers and needles, flaps and zero-length edges (3 of about 900 wrong; one
+// of them tilted out of its plane): sources inside an edge of the faces beyond
+// their slivers, to rounding.  Seen through those faces a source lies within
+// an ulp of the edge, where an ulp along the edge is a wide angle: two windows
+// of the source an ulp apart left a fan of directions out (a vertex 8 % and
+// 63 % too far), and their boundary rays, crossing at rounding-level lengths,
+// trimmed each other by their keys.  Every vertex and a point of every face,
+// from every vertex, are the straight line.
+TEST(Zero_area_faces, sources_inside_edges_of_the_faces_beyond_slivers)
+{
+  for(const char* name : {"flat_square_with_slivers_37.off", "flat_square_with_slivers_229.off",
+                          "flat_square_with_slivers_181_tilted.off"}) {
+    Mesh m;
+    ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok) << name;
+    const double tol = 1e-12 * bbox_diagonal(m);
+    const std::vector<Face_location> queries = locations_in_every_face(m, 3);
+    for(vertex_descriptor v : vertices(m)) {
+      Geodesic g(m);
+      g.add_source(v);
+      g.propagate();
+      for(vertex_descriptor w : vertices(m))
+        EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << name << ", from vertex " << v << " to " << w;
+      for(const Face_location& q : queries)
+        EXPECT_NEAR(g.distance(q), euclid(CGAL::Polygon_mesh_processing::construct_point(q, m), m.point(v)), tol)
+          << name << ", from vertex " << v << " to a point of face " << std::size_t(q.first);
+    }
+  }
+}
+
+// The paths on the first of those meshes: the walk back from term to term
+// reached points where the windows that led there had no parent, and went on
+// by other terms, longer than the distance (114 of 414 paths from
+// six sources).  A step to a point whose best term is longer than what the
+// step left is now a dead end: the path is the distance long (to the snapping
+// of crossings to vertices, 1e-9) or, open, refused, never longer.
+TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_slivers_37.off", m), Load_status::ok);
+  int traced = 0;
+  for(const std::size_t s : {0, 10, 20, 30, 40, 51}) {
+    Geodesic g(m);
+    g.add_source(vertex_descriptor(static_cast<Mesh::size_type>(s)));
+    g.propagate();
+    for(vertex_descriptor v : vertices(m)) {
+      std::vector<Point_3> path;
+      try {
+        g.shortest_path_points_to_source_points(v, std::back_inserter(path));
+      } catch(const std::runtime_error&) {
+        continue;
+      }
+      ++traced;
+      EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-9) << "from vertex " << s << " to " << v;
+    }
+  }
+  EXPECT_GT(traced, 250);
+}
+
 // Every rule set handles them alike (they share the emission, not the pruning).
 template <class Rules>
 void expect_rule_set_is_euclidean(const Soup& s, std::size_t first_new_vertex)
@@ -790,6 +849,16 @@ TEST(Scale, edges_too_short_to_square_are_refused)
   needles.points = {Point_3(0, 0, 0), Point_3(1e-154, 0, 0), Point_3(0, 1e-154, 0), Point_3(56, 56, 0)};
   needles.triangles = {{{0, 1, 2}}, {{1, 3, 2}}};
   EXPECT_THROW(Geodesic g(needles.mesh()), std::invalid_argument);
+  // An edge whose square underflows to 0 beside the other edges of its face
+  // is no zero-length edge (found by a hostile-input sweep: 1e-170 was
+  // refused as a loss of precision, 4.9e-324 was answered with distance 0
+  // for a vertex 4.9e-324 from the source).
+  for(const double tiny : {1e-170, 1e-200, 1e-300, 4.9e-324}) {
+    Soup sliver;
+    sliver.points = {Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0), Point_3(tiny, 0, 0)};
+    sliver.triangles = {{{0, 3, 2}}, {{3, 1, 2}}};
+    EXPECT_THROW(Geodesic g(sliver.mesh()), std::invalid_argument) << tiny;
+  }
 }
 
 TEST(Scale, non_finite_coordinates_are_refused)
