@@ -34,6 +34,7 @@
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
 #include <CGAL/subdivision_method_3.h>
@@ -361,6 +362,15 @@ int main(int argc, char** argv)
   }
   if(source < 0 || source >= static_cast<long long>(num_vertices(mesh))) { std::cerr << "vtp_benchmark: source out of range\n"; return 1; }
   const vertex_descriptor s(static_cast<Mesh::size_type>(source));
+  if(smsp) {
+    // SMSP reads freed memory on zero-area faces (valgrind; a hostile-input sweep).
+    for(Mesh::Face_index f : faces(mesh))
+      if(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, mesh)) {
+        std::printf("(Surface_mesh_shortest_path left out: the mesh has zero-area faces, which it does not take)\n");
+        smsp = false;
+        break;
+      }
+  }
   const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(mesh);
   const double diagonal = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
                                     CGAL::square(bb.zmax() - bb.zmin()));
@@ -452,10 +462,13 @@ int main(int argc, char** argv)
   std::printf("%-34s %10.4f %12.2f %12s %14s %10s %10s %16.3g%s\n", "Heat_method_3 (direct)", heat.time_s, base / heat.time_s,
               "-", "-", "-", "-", heat_err, smsp ? "" : " (vs VTP)");
   // Against the full run with the same settings (no recorded windows).
+  // (0 of 0 windows, on a mesh of a face or two: 100 %)
+  auto percent = [](double part, double whole) { return whole > 0 ? 100.0 * part / whole : 100.0; };
   std::printf("(stop_vertices against record_windows(false): %.1f %% of the vertices popped, %.1f %% of the windows "
               "propagated, %.1f %% of the time)\n",
-              100.0 * targeted.stats.vertices_popped / lean.stats.vertices_popped,
-              100.0 * targeted.stats.windows_propagated / lean.stats.windows_propagated, 100.0 * targeted.time_s / lean.time_s);
+              percent(double(targeted.stats.vertices_popped), double(lean.stats.vertices_popped)),
+              percent(double(targeted.stats.windows_propagated), double(lean.stats.windows_propagated)),
+              percent(targeted.time_s, lean.time_s));
 
   if(source_count > 1 && smsp) {
     std::vector<vertex_descriptor> sources(1, s);

@@ -55,6 +55,9 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
+  // added: what the package cannot answer it throws (documented), and a
+  // program says so rather than abort
+  try {
   // pick up a random face
   const unsigned int randSeed = argc > 2 ? boost::lexical_cast<unsigned int>(argv[2]) : 7915421;
   CGAL::Random rand(randSeed);
@@ -92,6 +95,10 @@ int main(int argc, char** argv)
     for (std::size_t i = 0; i < points.size(); ++i)
       output << " " << points[i];
     output << std::endl;
+  }
+  } catch(const std::exception& e) {   // added
+    std::cerr << filename << ": " << e.what() << std::endl;
+    return EXIT_FAILURE;
   }
   return 0;
 }
