@@ -636,22 +636,20 @@ private:
     return (std::min)((std::max)(s, m_frame.start_x), m_frame.end_x);
   }
 
-  // Propagates the rays of w entering at [x0, x1] onto the output edge, then
-  // checks the new window with vertices and against the list (Rule 2).
   // A pencil whose source lies on its edge's line, beside or on its
   // interval, to within rounding (`relative` times the larger of the
   // source's position and `length`: the edge's, or 0 for a long edge
   // measured from its fine end, where positions are known relative to
-  // themselves; a source inside an edge, as next to
-  // zero-area faces, seen through the faces beyond) sends rays every way
-  // from there: the direction through a point of the edge turns by a wide
-  // angle over an ulp of its position.  Two things follow.  Its rays cross
-  // at rounding-level lengths, so their keys say nothing: the full range,
-  // which only the pointwise tests use.  And a gap of a few ulps left by
-  // rounding between two windows of that source would leave a wide fan of
-  // directions out for good, so a window with the source's foot that close
-  // beside it takes the foot in: the paths it adds are longer than ones
-  // through its interval by at most twice that distance.
+  // themselves) sends rays every way from there: a source inside an edge,
+  // as next to zero-area faces, seen through the faces beyond.  The
+  // direction through a point of the edge turns by a wide angle over an ulp
+  // of its position.  Two things follow.  Its rays cross at rounding-level
+  // lengths, so their keys say nothing: the full range, which only the
+  // pointwise tests use.  And a gap of a few ulps left by rounding between
+  // two windows of that source would leave a wide fan of directions out for
+  // good, so a window with the source's foot that close beside it takes the
+  // foot in: the paths it adds are shorter than ones through its interval by
+  // at most twice that distance.
   static void mind_a_source_on_the_edge(Window& w, const FT& relative, const FT& length)
   {
     const FT near = relative * (std::max)(CGAL::abs(w.px), length);
@@ -662,6 +660,8 @@ private:
     w.exact0 = w.exact1 = false;
   }
 
+  // Propagates the rays of w entering at [x0, x1] onto the output edge, then
+  // checks the new window with vertices and against the list (Rule 2).
   void emit_part(const Window& w, const FT& x0, const FT& x1, bool ends_at_apex, bool along_line = false)
   {
     const Output_frame& o = m_frame;
