@@ -340,21 +340,18 @@ private:
   // have their origin at B.
   void choose_frame_anchors(double ratio)
   {
-    const Index nf = static_cast<Index>(number_of_faces);
-    auto end_of = [this](Index f, int k) { return origin[3 * f + (k == 2 ? 0 : k + 1)]; };
+    const Index nh = static_cast<Index>(origin.size());
     std::vector<FT> shortest(number_of_vertices, internal::infinity<FT>());
-    for(Index f = 0; f < nf; ++f)
-      for(int k = 0; k < 3; ++k) {
-        const FT& l = length[3 * f + k];
-        if(!(l > FT(0))) continue;
-        for(Index v : { origin[3 * f + k], end_of(f, k) }) if(l < shortest[v]) shortest[v] = l;
-      }
-    anchored_at_end.assign(origin.size(), 0);
-    for(Index f = 0; f < nf; ++f)
-      for(int k = 0; k < 3; ++k) {
-        const FT& at_end = shortest[end_of(f, k)];
-        anchored_at_end[3 * f + k] = at_end < shortest[origin[3 * f + k]] && length[3 * f + k] > FT(ratio) * at_end;
-      }
+    for(Index h = 0; h < nh; ++h) {
+      const FT& l = length[h];
+      if(!(l > FT(0))) continue;
+      for(Index v : { origin[h], origin[next_halfedge(h)] }) if(l < shortest[v]) shortest[v] = l;
+    }
+    anchored_at_end.assign(nh, 0);
+    for(Index h = 0; h < nh; ++h) {
+      const FT& at_end = shortest[origin[next_halfedge(h)]];
+      anchored_at_end[h] = at_end < shortest[origin[h]] && length[h] > FT(ratio) * at_end;
+    }
   }
 
   // Whether an edge of the face of h through its origin is shorter than

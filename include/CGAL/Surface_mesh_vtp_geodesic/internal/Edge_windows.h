@@ -38,32 +38,32 @@ namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 namespace internal {
 
-// The same window in the frame of the opposite halfedge, where x is L - x
-// (see Compact_triangle_mesh::twin_offset).
+// The same window in the frame of the opposite halfedge, where x is
+// offset - x (Compact_triangle_mesh::twin_offset: 0 or the edge's length).
 template <class FT>
-void mirror(Window<FT>& w, const FT& L)
+void mirror(Window<FT>& w, const FT& offset)
 {
-  const FT b0 = L - w.b1, b1 = L - w.b0, d0 = w.d1;
+  const FT b0 = offset - w.b1, b1 = offset - w.b0, d0 = w.d1;
   w.b0 = b0; w.b1 = b1;
   w.d1 = w.d0; w.d0 = d0;
-  w.px = L - w.px; w.py = -w.py;
+  w.px = offset - w.px; w.py = -w.py;
   w.pivot_at_origin = !w.pivot_at_origin;
 }
 
-// Trims `a` and `b`, windows on the two opposite halfedges of an edge
-// (x is L - x on the other side), against each other; `a` is mirrored into the frame of `b` for
-// the test, and only the ends the trimming moved are moved back (the others
-// stay bit for bit).
+// Trims `a` and `b`, windows on the two opposite halfedges of an edge (x
+// is offset - x on the other side), against each other; `a` is mirrored
+// into the frame of `b` for the test, and only the ends the trimming moved
+// are moved back (the others stay bit for bit).
 template <class FT, class Comparison>
-Pair_outcome trim_opposite_window_pair(Window<FT>& a, Window<FT>& b, const FT& L, const Comparison& comparison)
+Pair_outcome trim_opposite_window_pair(Window<FT>& a, Window<FT>& b, const FT& offset, const Comparison& comparison)
 {
   Window<FT> m = a;
-  mirror(m, L);
+  mirror(m, offset);
   const FT m0 = m.b0, m1 = m.b1;
   const Pair_outcome o = trim_window_pair(m, b, comparison);
   if(o != Pair_outcome::keep_both) return o;
-  if(m.b1 != m1) { a.b0 = L - m.b1; a.d0 = distance_to_source(a, a.b0); a.exact0 = false; }
-  if(m.b0 != m0) { a.b1 = L - m.b0; a.d1 = distance_to_source(a, a.b1); a.exact1 = false; }
+  if(m.b1 != m1) { a.b0 = offset - m.b1; a.d0 = distance_to_source(a, a.b0); a.exact0 = false; }
+  if(m.b0 != m0) { a.b1 = offset - m.b0; a.d1 = distance_to_source(a, a.b1); a.exact1 = false; }
   return o;
 }
 
@@ -89,10 +89,10 @@ public:
 
   // Trims `n`, a window about to go on halfedge h (in the frame of h), and
   // the windows of h's edge against each other.  `opposite` is h's opposite
-  // halfedge (or null_index), and x on it is L - x on h.  Returns false if
+  // halfedge (or null_index), and x on it is offset - x on h.  Returns false if
   // nothing of n is left; `trimmed` counts the windows cut or removed.
   template <class Comparison>
-  bool trim(Window& n, Index h, Index opposite, const FT& L, Window_arena<FT>& arena, const Comparison& comparison,
+  bool trim(Window& n, Index h, Index opposite, const FT& offset, Window_arena<FT>& arena, const Comparison& comparison,
             std::size_t& trimmed)
   {
     const std::size_t edge = edge_of(h, opposite);
@@ -100,8 +100,8 @@ public:
     for(std::size_t i = 0; i < kept.size();) {
       if(kept[i].window == null_index) {
         // Settled: n is longer there, everywhere (its ends inside are cut).
-        const FT l = static_cast<std::size_t>(h) == edge ? kept[i].l : L - kept[i].r;
-        const FT r = static_cast<std::size_t>(h) == edge ? kept[i].r : L - kept[i].l;
+        const FT l = static_cast<std::size_t>(h) == edge ? kept[i].l : offset - kept[i].r;
+        const FT r = static_cast<std::size_t>(h) == edge ? kept[i].r : offset - kept[i].l;
         ++i;
         if(!(n.b0 < r) || !(n.b1 > l)) continue;
         const bool start_inside = !(n.b0 < l), end_inside = !(n.b1 > r);
@@ -113,11 +113,11 @@ public:
       // Most windows of an edge are elsewhere on it: their cached intervals
       // spare the look-up (a window missed by rounding is only trimmed less).
       const bool same_side = static_cast<std::size_t>(h) == edge;
-      if(!(kept[i].l < (same_side ? n.b1 : L - n.b0)) || !(kept[i].r > (same_side ? n.b0 : L - n.b1))) { ++i; continue; }
+      if(!(kept[i].l < (same_side ? n.b1 : offset - n.b0)) || !(kept[i].r > (same_side ? n.b0 : offset - n.b1))) { ++i; continue; }
       Window& w = arena[kept[i].window];
       const FT b0 = w.b0, b1 = w.b1, n0 = n.b0, n1 = n.b1;
       const Pair_outcome o = kept[i].halfedge == h ? trim_window_pair(w, n, comparison)
-                                                   : trim_opposite_window_pair(w, n, L, comparison);
+                                                   : trim_opposite_window_pair(w, n, offset, comparison);
       if(o == Pair_outcome::second_removed) { ++trimmed; return false; }
       if(n.b0 != n0 || n.b1 != n1) ++trimmed;
       if(o == Pair_outcome::first_removed) {
@@ -128,21 +128,21 @@ public:
         --m_windows;
         continue;
       }
-      if(w.b0 != b0 || w.b1 != b1) { ++trimmed; cache(kept[i], w, edge, L); }
+      if(w.b0 != b0 || w.b1 != b1) { ++trimmed; cache(kept[i], w, edge, offset); }
       ++i;
     }
     return true;
   }
 
-  // The window `i` of the arena, `w`, went on halfedge h (x on its opposite is L - x) after `trim`.
-  void add(Index i, const Window& w, Index h, Index opposite, const FT& L)
+  // The window `i` of the arena, `w`, went on halfedge h (x on its opposite is offset - x) after `trim`.
+  void add(Index i, const Window& w, Index h, Index opposite, const FT& offset)
   {
     if(static_cast<std::size_t>(i) >= m_state.size()) m_state.resize(2 * static_cast<std::size_t>(i) + 16, State::gone);
     m_state[i] = State::live;
     const std::size_t edge = edge_of(h, opposite);
     if(!m_listed[edge]) { m_listed[edge] = 1; m_in_use.push_back(static_cast<Index>(edge)); }
     m_edges[edge].push_back(Entry{ FT(0), FT(0), FT(0), i, h });
-    cache(m_edges[edge].back(), w, edge, L);
+    cache(m_edges[edge].back(), w, edge, offset);
     ++m_windows;
   }
 
@@ -210,11 +210,11 @@ private:
     Index halfedge;   // whose frame the window is in
   };
 
-  static void cache(Entry& e, const Window& w, std::size_t edge, const FT& L)
+  static void cache(Entry& e, const Window& w, std::size_t edge, const FT& offset)
   {
     const bool same_side = static_cast<std::size_t>(e.halfedge) == edge;
-    e.l = same_side ? w.b0 : L - w.b1;
-    e.r = same_side ? w.b1 : L - w.b0;
+    e.l = same_side ? w.b0 : offset - w.b1;
+    e.r = same_side ? w.b1 : offset - w.b0;
     e.longest = (std::max)(w.distance_at_b0(), w.distance_at_b1());
   }
 

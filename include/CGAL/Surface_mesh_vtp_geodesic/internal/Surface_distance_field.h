@@ -166,8 +166,7 @@ public:
         if(through_vertex && !(CGAL::abs(c - x[i]) > at_the_vertex)) return;
         if(replaces(d, false, best)) {
           best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source;
-          const FT dc = c - r.px;
-          best.value_at_crossing = r.sigma + CGAL::sqrt(dc * dc + r.py * r.py);
+          best.value_at_crossing = at_edge_point(r, c);
         }
       });
     }
@@ -269,8 +268,14 @@ private:
 
   static FT via(const Recorded_window<FT>& r, const FT& c, const FT& x, const FT& y)
   {
-    const FT qx = c - r.px, dx = x - c;
-    return r.sigma + CGAL::sqrt(qx * qx + r.py * r.py) + CGAL::sqrt(dx * dx + y * y);
+    const FT dx = x - c;
+    return at_edge_point(r, c) + CGAL::sqrt(dx * dx + y * y);
+  }
+  // The distance r gives at x = c of its halfedge.
+  static FT at_edge_point(const Recorded_window<FT>& r, const FT& c)
+  {
+    const FT qx = c - r.px;
+    return r.sigma + CGAL::sqrt(qx * qx + r.py * r.py);
   }
 
   const Mesh& m_mesh;
