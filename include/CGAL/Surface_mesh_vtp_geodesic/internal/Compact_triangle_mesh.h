@@ -338,20 +338,23 @@ private:
   // times longer than the shortest edge at B, and that is shorter than the
   // shortest at its origin (see frame()): the frames of both sides then
   // have their origin at B.
+  // (Per face, the corner k fixed: no division by 3 per halfedge.  The two
+  // edges of a face at a corner are all its edges at that vertex.)
   void choose_frame_anchors(double ratio)
   {
-    const Index nh = static_cast<Index>(origin.size());
+    const Index nf = static_cast<Index>(number_of_faces);
     std::vector<FT> shortest(number_of_vertices, internal::infinity<FT>());
-    for(Index h = 0; h < nh; ++h) {
-      const FT& l = length[h];
-      if(!(l > FT(0))) continue;
-      for(Index v : { origin[h], origin[next_halfedge(h)] }) if(l < shortest[v]) shortest[v] = l;
-    }
-    anchored_at_end.assign(nh, 0);
-    for(Index h = 0; h < nh; ++h) {
-      const FT& at_end = shortest[origin[next_halfedge(h)]];
-      anchored_at_end[h] = at_end < shortest[origin[h]] && length[h] > FT(ratio) * at_end;
-    }
+    for(Index f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k)
+        for(const FT& l : { length[3 * f + k], length[3 * f + (k + 2) % 3] })
+          if(l > FT(0) && l < shortest[origin[3 * f + k]]) shortest[origin[3 * f + k]] = l;
+    anchored_at_end.assign(origin.size(), 0);
+    for(Index f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k) {
+        const Index h = 3 * f + k;
+        const FT& at_end = shortest[origin[3 * f + (k + 1) % 3]];
+        anchored_at_end[h] = at_end < shortest[origin[h]] && length[h] > FT(ratio) * at_end;
+      }
   }
 
   // Whether an edge of the face of h through its origin is shorter than

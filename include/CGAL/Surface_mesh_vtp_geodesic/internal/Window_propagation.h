@@ -612,6 +612,7 @@ private:
     o.end_x = from_end ? FT(0) : o.length;
     o.min_length = m_relative_length_tolerance * o.length;
     o.rounding_length = m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : o.length;
+    o.far_from_the_edge = FT(2) * m_relative_proximity_tolerance * o.length;
     o.input_a = fr.a;
     o.input_b = fr.b;
     m_output.clear();
@@ -727,7 +728,10 @@ private:
     }
     n.k0 = x0 - o.key_origin;
     n.k1 = x1 - o.key_origin;
-    mind_a_source_on_the_edge(n, m_relative_proximity_tolerance, o.rounding_length);
+    // (Most sources are far from the edge: one comparison with a bound of the
+    // tolerance settles them, as b0 and b1, and so px where it matters, are
+    // within the edge's length of its origin.)
+    if(!(-n.py > o.far_from_the_edge)) mind_a_source_on_the_edge(n, m_relative_proximity_tolerance, o.rounding_length);
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
     if(Rules::checking_with_vertices &&
@@ -954,6 +958,7 @@ private:
     Index target;               // the halfedge the output goes to
     FT length, min_length;
     FT rounding_length;         // what positions on the output edge are rounded to (see mind_a_source_on_the_edge)
+    FT far_from_the_edge;       // a source farther than this from it is not on it to rounding
     FT start_x, end_x;          // the output edge's ends in the output frame
     FT input_a, input_b;        // the input edge's ends in the input frame
     FT ox, oy, ux, uy;          // origin and x axis of the output frame in the input frame
