@@ -370,6 +370,28 @@ TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
   EXPECT_GT(traced, 250);
 }
 
+// Seven vertices along one line, joined by needles whose heights are folds
+// of rounding size: vertex 45 lies only in three of them, and its corners
+// at its neighbours on the line are about 1e-15 wide.  Those neighbours,
+// flat to the saddle tolerance, sent no window into such a corner (it lies
+// in the shadow a saddle by that much casts), so vertex 45 was unreachable
+// (inf, with Gmpfr too: see test_kernels) though 0.044 from vertex 36.  The tips of corners
+// narrower than the saddle tolerance are now pseudo-sources.
+TEST(Zero_area_faces, a_vertex_only_in_needles_along_a_line_is_reached)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_a_needle_fan_35.off", m),
+            Load_status::ok);
+  const double tol = 1e-12 * bbox_diagonal(m);
+  for(vertex_descriptor v : vertices(m)) {
+    Geodesic g(m);
+    g.add_source(v);
+    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    for(vertex_descriptor w : vertices(m))
+      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << "from vertex " << v << " to " << w;
+  }
+}
+
 // Every rule set handles them alike (they share the emission, not the pruning).
 template <class Rules>
 void expect_rule_set_is_euclidean(const Soup& s, std::size_t first_new_vertex)

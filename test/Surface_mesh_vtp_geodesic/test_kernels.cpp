@@ -163,6 +163,21 @@ TEST(High_precision, distances_below_the_straight_line_are_reported)
   EXPECT_NEAR(mpfr[std::size_t(across)], std::sqrt(14. * 14. + 20. * 20.), 1e-14 * 24.4);   // flat: the straight line
 }
 
+// The shadow of a vertex flat to the saddle tolerance holds whole corners of
+// a fan of needles along a line (test_degenerate_input): the vertex only in
+// those needles was unreachable whatever the number type, for the saddle test
+// is in double.  512-bit Gmpfr reaches it by the straight line.
+TEST(High_precision, a_vertex_only_in_needles_along_a_line_is_reached)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_a_needle_fan_35.off", m),
+            Load_status::ok);
+  const vertex_descriptor s(36), in_needles_only(45);
+  const Gmpfr_precision precision(512);
+  const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(m, s));
+  EXPECT_NEAR(mpfr[std::size_t(in_needles_only)], std::sqrt(CGAL::squared_distance(m.point(in_needles_only), m.point(s))), 1e-14);
+}
+
 // Below that, what double allows: two needles sharing their long edge AB (about 1
 // long, in a random direction), their apexes 1e-3 to 1e-15 from it and as close to
 // each other, across it anywhere along it (some folded out of the plane).  A window

@@ -370,13 +370,18 @@ private:
   // Shortest paths can bend only at border, saddle (angle sum above 2 pi)
   // and non-manifold vertices: those become pseudo-sources.  So do the
   // vertices of zero-area faces (no window crosses such a face, and a path
-  // along it is a polyline through its vertices) and the ends of edges too
-  // short for the directions through them to be accurate.
+  // along it is a polyline through its vertices), the ends of edges too
+  // short for the directions through them to be accurate, and the tips of
+  // corners narrower than the saddle tolerance: a vertex taken for flat may
+  // be a saddle by that much, and its shadow, which no window covers, may
+  // then hold the whole corner (a fan of needles along a line, whose far
+  // vertices only paths through the tip reach).
   template <class Traits>
   void classify_vertices(const Traits& traits)
   {
     is_pseudo_source.assign(number_of_vertices, 0);
     const double proximity = traits.relative_vertex_proximity_tolerance();
+    const double narrowest_corner = 6.283185307179586476925286766559 * traits.relative_saddle_angle_tolerance();
     std::vector<unsigned char> seen(origin.size(), 0);
     for(std::size_t v = 0; v < number_of_vertices; ++v) {
       const Index b = corner_begin[v], e = corner_begin[v + 1];
@@ -387,7 +392,9 @@ private:
         const Index h = corners[c];
         if(is_zero_area_face(*this, face_of(h))) degenerate = true;
         if(has_a_short_edge_at(h, proximity)) degenerate = true;
-        angle_sum += std::atan2(CGAL::to_double(apex_y[h]), CGAL::to_double(apex_x[h]));
+        const double angle = std::atan2(CGAL::to_double(apex_y[h]), CGAL::to_double(apex_x[h]));
+        if(angle < narrowest_corner) degenerate = true;
+        angle_sum += angle;
         if(opposite_halfedge[h] == null_index || opposite_halfedge[prev_halfedge(h)] == null_index) border = true;
       }
       // A manifold interior vertex has a single fan: walking across the
