@@ -70,7 +70,7 @@ inline std::string quoted(std::string_view token)
   return r + (token.size() > shown ? "...'" : "'");
 }
 
-// A plain non-negative decimal integer; `value` saturates at SIZE_MAX.
+// A plain non-negative decimal integer; `value` saturates at SIZE_MAX (see count_text).
 inline bool parse_unsigned(std::string_view token, std::size_t& value)
 {
   if(token.empty()) return false;
@@ -83,11 +83,18 @@ inline bool parse_unsigned(std::string_view token, std::size_t& value)
   return true;
 }
 
-// A finite number, as C's strtod reads it in the "C" locale (a leading '+',
-// an exponent, hexadecimal; an underflow is the nearest representable value).
+// A count read by parse_unsigned, as a message shows it.
+inline std::string count_text(std::size_t count)
+{
+  return count == SIZE_MAX ? std::to_string(count) + " or more" : std::to_string(count);
+}
+
+// A finite decimal number, as C's strtod reads it in the "C" locale (a
+// leading '+', an exponent; an underflow is the nearest representable
+// value).  Not hexadecimal: no mesh format has it, nor CGAL's readers.
 inline bool parse_finite(std::string_view token, double& value)
 {
-  if(token.empty() || is_space(token[0])) return false;
+  if(token.empty() || is_space(token[0]) || token.find_first_of("xX") != std::string_view::npos) return false;
   const std::string copy(token);   // strtod needs the terminating NUL
   char* end = nullptr;
   value = std::strtod(copy.c_str(), &end);
@@ -161,7 +168,7 @@ inline void check_counts_fit(std::size_t vertices, std::size_t vertex_bytes, std
   const std::size_t room = file_bytes + 1;
   if(vertices > room / vertex_bytes || faces > room / face_bytes ||
      vertices * vertex_bytes > room - faces * face_bytes)
-    refuse(std::string("the ") + what + " claims " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+    refuse(std::string("the ") + what + " claims " + count_text(vertices) + " vertices and " + count_text(faces) +
            " faces, more than a file of " + std::to_string(file_bytes) + " bytes can hold");
 }
 
@@ -190,14 +197,15 @@ inline void read_off(std::string_view text, Triangle_soup& soup)
   std::size_t nv, nf, ne;
   if(counts.size() < 2 || counts.size() > 3 || !parse_unsigned(counts[0], nv) || !parse_unsigned(counts[1], nf) ||
      (counts.size() == 3 && !parse_unsigned(counts[2], ne)))
-    refuse("the OFF counts" + in_line(lines.line()) + " must be 2 or 3 non-negative integers: vertices, faces, edges");
+    refuse("the OFF counts" + in_line(lines.line()) + " must be 2 or 3 non-negative integers: vertices, faces, edges" +
+           (counts.size() > 3 ? " (then one vertex, then one face, per line)" : ""));
   check_counts_fit(nv, 6, nf, 8, text.size(), "OFF header");   // "0 0 0\n", "3 0 1 2\n"
   soup.points.reserve(nv);
   soup.triangles.reserve(nf);
 
   for(std::size_t v = 0; v < nv; ++v) {
     if(!lines.next())
-      refuse("the OFF file ends after " + std::to_string(v) + " of its " + std::to_string(nv) + " vertices");
+      refuse("the OFF file ends after " + std::to_string(v) + " of its " + std::to_string(nv) + " vertices (one per line)");
     const auto& t = lines.tokens();
     const std::string where = "vertex " + std::to_string(v) + in_line(lines.line());
     if(t.size() < 3) refuse(where + " has " + std::to_string(t.size()) + " coordinates, not 3");
@@ -205,7 +213,7 @@ inline void read_off(std::string_view text, Triangle_soup& soup)
   }
   for(std::size_t f = 0; f < nf; ++f) {
     if(!lines.next())
-      refuse("the OFF file ends after " + std::to_string(f) + " of its " + std::to_string(nf) + " faces");
+      refuse("the OFF file ends after " + std::to_string(f) + " of its " + std::to_string(nf) + " faces (one per line)");
     const auto& t = lines.tokens();
     const std::string where = in_line(lines.line());
     std::size_t n;
@@ -606,7 +614,7 @@ inline void read_ply(std::string_view bytes, Triangle_soup& soup)
     for(const Ply_property& p : e.properties) element_bytes += format == 0 ? 2 : ply_size(p.count_type ? p.count_type : p.type);
     if(element_bytes == 0) continue;
     if(e.count > (body.size() + 1) / element_bytes || needed + e.count * element_bytes > body.size() + 1)
-      refuse("the PLY header claims " + std::to_string(e.count) + " " + soup_io::quoted(e.name) +
+      refuse("the PLY header claims " + soup_io::count_text(e.count) + " " + soup_io::quoted(e.name) +
              " elements, more than a file of " + std::to_string(bytes.size()) + " bytes can hold");
     needed += e.count * element_bytes;
   }

@@ -228,18 +228,21 @@ long long parse_index(const std::string& value, const std::string& what, const c
 {
   long long x;
   if(!parse_integer(value, x)) fail(what + " takes " + noun + ", not '" + value + "'");
-  if(x < 0) fail(what + ": " + value + " is not " + noun + " (indices are numbered from 0)");
+  if(x < 0 || value[0] == '-') fail(what + ": " + value + " is not " + noun + " (indices are numbered from 0)");
   if(x == LLONG_MAX) fail(what + ": " + value + " is not " + noun + " (far out of range)");
   return x;
 }
 
 // A number as the command line spells it: what strtod reads, the whole text,
-// no leading space, finite unless `infinity_allowed` ("inf", not an overflow).
+// decimal (no hexadecimal, as in the mesh files), no leading space, finite
+// unless `infinity_allowed` ("inf", not an overflow).
 double parse_number(const std::string& value, const std::string& what, bool infinity_allowed = false)
 {
   char* end = nullptr;
   errno = 0;
-  const double x = value.empty() || std::isspace(static_cast<unsigned char>(value[0])) ? 0 : std::strtod(value.c_str(), &end);
+  const bool readable = !value.empty() && !std::isspace(static_cast<unsigned char>(value[0])) &&
+                        value.find_first_of("xX") == std::string::npos;
+  const double x = readable ? std::strtod(value.c_str(), &end) : 0;
   const bool whole = end && end != value.c_str() && *end == '\0';
   if(!whole || std::isnan(x) || (std::isinf(x) && (!infinity_allowed || errno == ERANGE)))
     fail(what + " takes a " + (infinity_allowed ? "number or inf" : "finite number") + ", not '" + value + "'");
@@ -474,6 +477,8 @@ public:
   Face_location location(const Source_argument& s) const
   {
     const long long nf = static_cast<long long>(m_file.file_faces.size());
+    // Written coordinates are checked as written, but their sum only to the
+    // library's tolerance: 0.1,0.2,0.7 does not sum to 1 in double.
     const double tolerance = 1e-9;
     std::vector<double> weights;   // on the file vertices of the face
     long long f = s.index;
@@ -481,7 +486,7 @@ public:
       if(f >= nf) fail(s.what + ": face " + std::to_string(f) + " is not a face index (the mesh has " + std::to_string(nf) + " faces)");
       double sum = 0;
       for(double b : s.coordinates) {
-        if(b < -tolerance) fail(s.what + ": barycentric coordinates must not be negative");
+        if(b < 0) fail(s.what + ": barycentric coordinates must not be negative");
         sum += b;
       }
       if(std::abs(sum - 1) > tolerance) fail(s.what + ": barycentric coordinates must sum to 1");
@@ -489,7 +494,7 @@ public:
     } else {
       if(s.index >= 3 * nf) fail(s.what + ": edge " + std::to_string(s.index) + " is not an edge index (3 per face, " + std::to_string(3 * nf) + " in all)");
       const double t = s.coordinates[0];
-      if(t < -tolerance || t > 1 + tolerance) fail(s.what + ": the edge parameter must lie in [0, 1]");
+      if(t < 0 || t > 1) fail(s.what + ": the edge parameter must lie in [0, 1]");
       f = s.index / 3;
       weights.assign(3, 0.);
       weights[s.index % 3] = 1 - t;

@@ -77,7 +77,8 @@ set_tests_properties(isolines_wrong_output_is_refused PROPERTIES LABELS unit)
 # distance per vertex.  compare_distances compares distance files numerically.
 if(TARGET vtp_geodesic_distances)
   add_executable(compare_distances compare_distances.cpp)
-  set(SMVG_REFUSED_INPUTS moebius degenerate_face off_faces_2e9 off_faces_2e8 off_vertices_1e19 off_index_overflow
+  set(SMVG_REFUSED_INPUTS moebius degenerate_face off_faces_2e9 off_faces_2e8 off_vertices_1e19 off_vertices_1e23
+      off_hex_coordinate off_vertices_on_one_line off_index_overflow
       off_index_fraction off_index_negative off_index_out_of_range off_nan off_inf off_coordinate_overflow off_binary
       off_truncated off_trailing off_counts_fraction off_no_header ply_faces_2e9 ply_binary_vertices_4e9 ply_binary_nan
       ply_binary_list_huge ply_binary_index_out_of_range ply_binary_index_negative ply_index_fraction ply_index_overflow
