@@ -341,33 +341,48 @@ TEST(Zero_area_faces, sources_inside_edges_of_the_faces_beyond_slivers)
   }
 }
 
-// The paths on the first of those meshes: the walk back from term to term
-// reached points where the windows that led there had no parent, and went on
-// by other terms, longer than the distance (114 of 414 paths from
-// six sources).  A step to a point whose best term is longer than what the
-// step left is now a dead end: the path is the distance long (to the snapping
-// of crossings to vertices, 1e-9) or, open, refused, never longer.
+// The paths on the first of those meshes and on the needle fan below, from
+// every vertex to every vertex.  The walk back from term to term reached
+// points where the windows that led there had no parent, and went on by
+// other terms, longer than the distance (114 of 414 paths from six
+// sources): a step to a point whose best term is longer than what the step
+// left is a dead end.  Then (721 + 204 of 14,000 paths refused, 10 longer by
+// up to 1.3e-8): a walk through copies of a point crossed windows at the
+// copies and went round; a vertex at distance 0 (a copy of the source) was
+// no end; and a crossing snapped to a vertex farther than the window said
+// (its end placed to the rounding of a 3e-9 edge's frame) made the path
+// longer.  Crossing at the point is now a zero step, a vertex at distance 0
+// ends the path with a step to the source, and a crossing snaps only to a
+// vertex as far as the window says.  Every traced path is the distance long;
+// the refusals left are open.
 TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
 {
-  Mesh m;
-  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_slivers_37.off", m), Load_status::ok);
-  int traced = 0;
-  for(const std::size_t s : {0, 10, 20, 30, 40, 51}) {
-    Geodesic g(m);
-    g.add_source(vertex_descriptor(static_cast<Mesh::size_type>(s)));
-    g.propagate();
-    for(vertex_descriptor v : vertices(m)) {
-      std::vector<Point_3> path;
-      try {
-        g.shortest_path_points_to_source_points(v, std::back_inserter(path));
-      } catch(const std::runtime_error&) {
-        continue;
+  for(const std::pair<const char*, int> mesh_and_least_traced : { std::make_pair("flat_square_with_slivers_37.off", 4590),
+                                                                   std::make_pair("flat_square_with_a_needle_fan_35.off", 9170) }) {
+    const char* name = mesh_and_least_traced.first;
+    Mesh m;
+    ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok);
+    int traced = 0;
+    for(vertex_descriptor s : vertices(m)) {
+      Geodesic g(m);
+      g.add_source(s);
+      g.propagate();
+      for(vertex_descriptor v : vertices(m)) {
+        std::vector<Point_3> path;
+        try {
+          g.shortest_path_points_to_source_points(v, std::back_inserter(path));
+        } catch(const std::runtime_error&) {
+          continue;
+        }
+        ++traced;
+        ASSERT_FALSE(path.empty());
+        EXPECT_EQ(path.front(), m.point(v)) << name << ", from vertex " << s << " to " << v;
+        EXPECT_EQ(path.back(), m.point(s)) << name << ", from vertex " << s << " to " << v;
+        EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-12) << name << ", from vertex " << s << " to " << v;
       }
-      ++traced;
-      EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-9) << "from vertex " << s << " to " << v;
     }
+    EXPECT_GE(traced, mesh_and_least_traced.second) << name;   // 4,597 of 4,761 and 9,175 of 9,216
   }
-  EXPECT_GT(traced, 250);
 }
 
 // Seven vertices along one line, joined by needles whose heights are folds

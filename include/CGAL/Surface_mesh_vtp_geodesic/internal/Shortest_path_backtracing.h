@@ -41,6 +41,20 @@ struct Path_event
 
 enum class Walk_outcome { reached, unreachable, dead_end };
 
+// The last event of a path that reaches vertex v at distance 0, v not being
+// a vertex source: v lies on its nearest source (a copy of the vertex, or of
+// the point), which the path steps to.
+template <class FT>
+Path_event<FT> source_event(const Surface_distance_field<FT>& field, Index v)
+{
+  const Point_source<FT>& s = field.nearest_source(v);
+  Path_event<FT> e{s.is_vertex() ? Path_event<FT>::Kind::vertex : Path_event<FT>::Kind::source_in_face};
+  e.vertex = s.vertex;
+  e.face = s.face;
+  e.barycentric = s.barycentric;
+  return e;
+}
+
 // The walk from b in f to a source, each step to the smallest term; the
 // events go to `events`.  A dead end: no term left, more steps than a
 // shortest path needs, or a step to a point whose smallest term is longer
@@ -74,6 +88,10 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     Witness w;
     if(v != null_index) {
       if(field.is_vertex_source(v) && field.vertex_distance(v) == FT(0)) return Walk_outcome::reached;
+      if(field.vertex_distance(v) == FT(0)) {   // on a source, not its vertex: a zero step to it
+        emit(source_event(field, v));
+        return Walk_outcome::reached;
+      }
       w = field.best_at_vertex(v, f, walked);
     } else {
       w = field.best_in_face(f, b, excluded, null_index, walked);
@@ -103,8 +121,16 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
       const FT L = mesh.length[h];
       const FT tolerance = FT(relative_vertex_snapping_tolerance()) * L;
       const FT from_origin = w.crossing - mesh.origin_x(h), to_end = mesh.end_x(h) - w.crossing;
-      if(!(from_origin > tolerance) || !(to_end > tolerance)) {
-        v = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
+      const Index near = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
+      // A crossing this close to a vertex is at it, if the vertex is as far
+      // as the window says (its end may be placed to the rounding of a short
+      // edge's frame, far nearer than the vertex); else it is crossed where
+      // it is, or, right at the vertex, the walk ends.
+      const bool at_near = !(from_origin > tolerance) || !(to_end > tolerance);
+      const bool consistent = field.vertex_distance(near) <= w.value_at_crossing + slack;
+      if(at_near && !consistent && !(from_origin > FT(0) && to_end > FT(0))) return Walk_outcome::dead_end;
+      if(at_near && consistent) {
+        v = near;
         left = field.vertex_distance(v);
         walked.push_back(v);
         Event e{Event::Kind::vertex};
@@ -136,9 +162,10 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   return Walk_outcome::dead_end;
 }
 
-// A path along edges from vertex `start` to a vertex source whose every step
-// u -> w is tight, D(w) + |uw| = D(u) to rounding: its length is D(start) to
-// rounding.  Breadth-first; false if there is none.
+// A path along edges from vertex `start` to a vertex at distance 0 (a source
+// or on one) whose every step u -> w is tight, D(w) + |uw| = D(u) to
+// rounding: its length is D(start) to rounding.  Breadth-first; false if
+// there is none.
 template <class FT>
 bool tight_edge_path(const Surface_distance_field<FT>& field, Index start, std::vector<Index>& path)
 {
@@ -149,7 +176,7 @@ bool tight_edge_path(const Surface_distance_field<FT>& field, Index start, std::
   parent[start] = start;
   for(std::size_t i = 0; i < queue.size(); ++i) {
     const Index u = queue[i];
-    if(field.is_vertex_source(u) && field.vertex_distance(u) == FT(0)) {
+    if(field.vertex_distance(u) == FT(0)) {
       path.clear();
       for(Index x = u; x != start; x = parent[x]) path.push_back(x);
       path.push_back(start);
@@ -207,6 +234,7 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, c
       e.vertex = path[i];
       events.push_back(e);
     }
+    if(!field.is_vertex_source(path.back())) events.push_back(source_event(field, path.back()));
   }
   for(const Event& e : events) emit(e);
   return true;

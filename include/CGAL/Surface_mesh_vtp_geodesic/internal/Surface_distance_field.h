@@ -75,7 +75,7 @@ class Surface_distance_field
 public:
   Surface_distance_field(const Mesh& mesh, const Propagation_result<FT>& result,
                          const std::vector<Point_source<FT> >& sources)
-    : m_mesh(mesh), m_result(result), m_is_vertex_source(mesh.number_of_vertices, 0),
+    : m_mesh(mesh), m_result(result), m_sources(sources), m_is_vertex_source(mesh.number_of_vertices, 0),
       m_tie(FT(64 * DBL_EPSILON * relative_precision<FT>()))
   {
     for(std::size_t i = 0; i < sources.size(); ++i) {
@@ -96,6 +96,9 @@ public:
   }
   const FT& vertex_distance(Index v) const { return m_result.distance[v]; }
   bool is_vertex_source(Index v) const { return m_is_vertex_source[v] != 0; }
+  // The source nearest to vertex v (at distance 0: v lies on it, a copy of
+  // a vertex source or of the vertex a point source is at).
+  const Point_source<FT>& nearest_source(Index v) const { return m_sources[m_result.nearest_source[v]]; }
   const FT& exact_bound() const { return m_result.exact_bound; }
   // Relative: terms this close are tied (64 ulps of FT).
   const FT& tie() const { return m_tie; }
@@ -164,9 +167,14 @@ public:
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
         if(through_vertex && !(CGAL::abs(c - x[i]) > at_the_vertex)) return;
-        if(replaces(d, false, best)) {
+        // Crossing where the point is (at a copy of the vertex, at its
+        // point): a zero step, as to that copy.
+        const FT dx = c - x[i];
+        const bool zero_step = is_zero_step(CGAL::sqrt(dx * dx + y[i] * y[i]), d);
+        if(replaces(d, zero_step, best)) {
           best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source;
           best.value_at_crossing = at_edge_point(r, c);
+          best.zero_step = zero_step;
         }
       });
     }
@@ -280,6 +288,7 @@ private:
 
   const Mesh& m_mesh;
   const Propagation_result<FT>& m_result;
+  std::vector<Point_source<FT> > m_sources;
   std::vector<unsigned char> m_is_vertex_source;
   std::vector<Face_source> m_face_sources;
   FT m_tie;   // relative: terms this close are tied
