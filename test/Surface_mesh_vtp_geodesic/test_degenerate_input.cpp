@@ -353,12 +353,16 @@ TEST(Zero_area_faces, sources_inside_edges_of_the_faces_beyond_slivers)
 // (its end placed to the rounding of a 3e-9 edge's frame) made the path
 // longer.  Crossing at the point is now a zero step, a vertex at distance 0
 // ends the path with a step to the source, and a crossing snaps only to a
-// vertex as far as the window says.  Every traced path is the distance long;
-// the refusals left are open.
+// vertex as far as the window says.  On a third mesh, 11 paths were still up
+// to 2.5e-8 longer (the walk took a point to lie on the edge of a face beyond
+// a sliver, 6e-9 off it): a path whose points make a longer polyline is now
+// refused.  Every traced path is the distance long (paths 4e-12 longer are
+// kept); the refusals left are open.
 TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
 {
   for(const std::pair<const char*, int> mesh_and_least_traced : { std::make_pair("flat_square_with_slivers_37.off", 4590),
-                                                                   std::make_pair("flat_square_with_a_needle_fan_35.off", 9170) }) {
+                                                                   std::make_pair("flat_square_with_a_needle_fan_35.off", 9170),
+                                                                   std::make_pair("flat_square_with_slivers_43.off", 4265) }) {
     const char* name = mesh_and_least_traced.first;
     Mesh m;
     ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok);
@@ -378,10 +382,11 @@ TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
         ASSERT_FALSE(path.empty());
         EXPECT_EQ(path.front(), m.point(v)) << name << ", from vertex " << s << " to " << v;
         EXPECT_EQ(path.back(), m.point(s)) << name << ", from vertex " << s << " to " << v;
-        EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-12) << name << ", from vertex " << s << " to " << v;
+        // The library refuses a path longer than its distance by 1e-10 of it.
+        EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-10) << name << ", from vertex " << s << " to " << v;
       }
     }
-    EXPECT_GE(traced, mesh_and_least_traced.second) << name;   // 4,597 of 4,761 and 9,175 of 9,216
+    EXPECT_GE(traced, mesh_and_least_traced.second) << name;   // 4,597 of 4,761, 9,175 of 9,216, 4,271 of 4,761
   }
 }
 

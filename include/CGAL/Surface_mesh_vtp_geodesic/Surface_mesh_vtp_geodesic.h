@@ -48,6 +48,7 @@
 #include <cfloat>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -649,8 +650,8 @@ public:
     if(r.second == source_points_end()) return r;
     visitor(location.first, location.second);
     const Point_source p = query_point(location);
-    if(p.is_vertex()) trace_from_vertex(p.vertex, visitor);
-    else trace(p.face, p.barycentric, visitor);
+    if(p.is_vertex()) trace_from_vertex(p.vertex, r.first, visitor);
+    else trace(p.face, p.barycentric, r.first, visitor);
     if(r.first == FT(0)) report_source(source_point(r.second), visitor);   // at a source the walk is empty
     return r;
   }
@@ -665,7 +666,7 @@ public:
     const Shortest_path_result r = result(distance(v), nearest_source(v));
     if(r.second == source_points_end()) return r;
     visitor(v);
-    trace_from_vertex(index(v), visitor);
+    trace_from_vertex(index(v), r.first, visitor);
     if(r.first == FT(0) && source_point(r.second).vertex != v) report_source(source_point(r.second), visitor);
     return r;
   }
@@ -1336,20 +1337,62 @@ private:
     else return Cartesian_converter<Traits_kernel, Point_kernel>()(p);
   }
 
+  // The path from b in f, which is `distance` from its source, to `visitor`.
+  // The walk follows the windows' unfoldings; where rounding put those
+  // unfoldings away from the mesh (a point taken to lie on the edge of a
+  // face beyond a sliver, 1e-9 off it), the points it passes could make a
+  // longer polyline: such a path is not taken (see backtrace_shortest_path).
   template <class Visitor>
-  void trace(internal_index f, const Barycentric_coordinates& b, Visitor& visitor) const
+  void trace(internal_index f, const Barycentric_coordinates& b, const FT& distance, Visitor& visitor) const
   {
-    Surface_mesh_vtp_geodesics_3::internal::backtrace_shortest_path(field(), f, b, [&](const Path_event& e) { report(e, visitor); });
+    const Point_3 from = point(f, b);
+    auto is_the_distance_long = [&](const std::vector<Path_event>& events) {
+      return field().is_approximate() || !is_longer(from, events, distance);
+    };
+    Surface_mesh_vtp_geodesics_3::internal::backtrace_shortest_path(
+      field(), f, b, [&](const Path_event& e) { report(e, visitor); }, is_the_distance_long);
+  }
+
+  // Whether the polyline from `from` through the events is longer than
+  // `distance` by more than 1e-10 of it, measured in the mesh's normalized
+  // units (squares of any scale are normal) to the rounding of its points.
+  bool is_longer(const Point_3& from, const std::vector<Path_event>& events, const FT& distance) const
+  {
+    const double scale = CGAL::to_double(m_mesh.length_scale);
+    double length = 0, rounding = 0;
+    Point_3 previous = from;
+    for(const Path_event& e : events) {
+      const Point_3 p = event_point(e);
+      double squared = 0, extent = 0;
+      for(int i = 0; i < 3; ++i) {
+        const double d = (CGAL::to_double(p[i]) - CGAL::to_double(previous[i])) * scale;
+        squared += d * d;
+        extent = (std::max)(extent, (std::max)(std::abs(CGAL::to_double(p[i])), std::abs(CGAL::to_double(previous[i]))) * scale);
+      }
+      length += std::sqrt(squared);
+      rounding += 8 * DBL_EPSILON * extent;
+      previous = p;
+    }
+    return length > CGAL::to_double(internal_length(distance)) * (1 + 1e-10) + rounding;
   }
 
   // From v as a corner of one of its faces (an isolated vertex has no path).
   template <class Visitor>
-  void trace_from_vertex(internal_index v, Visitor& visitor) const
+  void trace_from_vertex(internal_index v, const FT& distance, Visitor& visitor) const
   {
     field();
     if(m_mesh.corner_begin[v] == m_mesh.corner_begin[v + 1]) return;
     const internal_index h = m_mesh.corners[m_mesh.corner_begin[v]];
-    trace(h / 3, Surface_mesh_vtp_geodesics_3::internal::corner_barycentric<FT>(h), visitor);
+    trace(h / 3, Surface_mesh_vtp_geodesics_3::internal::corner_barycentric<FT>(h), distance, visitor);
+  }
+
+  Point_3 event_point(const Path_event& e) const
+  {
+    switch(e.kind) {
+    case Path_event::Kind::edge_crossing: return point(m_halfedges[e.halfedge], e.t);
+    case Path_event::Kind::vertex: return point(m_vertices[e.vertex]);
+    default: return point(e.face, e.barycentric);
+    }
   }
 
   template <class Visitor>

@@ -203,14 +203,18 @@ bool tight_edge_path(const Surface_distance_field<FT>& field, Index start, std::
 // rounding (a cluster of vertices far smaller than its distance to the
 // source), the walk from term to term can go round in circles and end where
 // no term is left; then a path along tight edges (see tight_edge_path) is a
-// shortest path to rounding.  Throws if there is neither.
-template <class FT, class Emit>
-bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, const std::array<FT, 3>& b, Emit emit)
+// shortest path to rounding.  `accepts(events)` may refuse what the walk
+// found (the caller measures it on the input's points): then the same.
+// Throws if there is neither.
+template <class FT, class Emit, class Accepts>
+bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, const std::array<FT, 3>& b, Emit emit,
+                             Accepts accepts)
 {
   typedef Path_event<FT> Event;
   std::vector<Event> events;
-  const Walk_outcome o = walk_to_a_source(field, f, b, events);
+  Walk_outcome o = walk_to_a_source(field, f, b, events);
   if(o == Walk_outcome::unreachable) return false;
+  if(o == Walk_outcome::reached && !accepts(events)) o = Walk_outcome::dead_end;
   if(o == Walk_outcome::dead_end) {
     const Compact_triangle_mesh<FT>& mesh = field.mesh();
     const FT one_plus_tie = FT(1) + field.tie();
@@ -235,9 +239,16 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, c
       events.push_back(e);
     }
     if(!field.is_vertex_source(path.back())) events.push_back(source_event(field, path.back()));
+    if(!accepts(events)) throw std::runtime_error("Surface_mesh_vtp_geodesic: a shortest path could not be traced back");
   }
   for(const Event& e : events) emit(e);
   return true;
+}
+
+template <class FT, class Emit>
+bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, const std::array<FT, 3>& b, Emit emit)
+{
+  return backtrace_shortest_path(field, f, b, emit, [](const std::vector<Path_event<FT> >&) { return true; });
 }
 
 } // namespace internal
