@@ -167,6 +167,7 @@ public:
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
         if(through_vertex && !(CGAL::abs(c - x[i]) > at_the_vertex)) return;
+        if(best.kind != Witness::Kind::none && d > best.value + m_tie * best.value) return;   // not even a tie
         // Crossing where the point is (at a copy of the vertex, at its
         // point): a zero step, as to that copy.
         const FT dx = c - x[i];
