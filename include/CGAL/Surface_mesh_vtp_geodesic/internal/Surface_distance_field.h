@@ -92,7 +92,8 @@ public:
   const Mesh& mesh() const { return m_mesh; }
   std::size_t memory_bytes() const
   {
-    return m_is_vertex_source.capacity() + m_face_sources.capacity() * sizeof(Face_source);
+    return m_sources.capacity() * sizeof(Point_source<FT>) + m_is_vertex_source.capacity() +
+           m_face_sources.capacity() * sizeof(Face_source);
   }
   const FT& vertex_distance(Index v) const { return m_result.distance[v]; }
   bool is_vertex_source(Index v) const { return m_is_vertex_source[v] != 0; }
