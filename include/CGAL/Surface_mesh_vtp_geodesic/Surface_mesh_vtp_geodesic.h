@@ -48,7 +48,6 @@
 #include <cfloat>
 #include <array>
 #include <chrono>
-#include <cmath>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -1345,35 +1344,26 @@ private:
   template <class Visitor>
   void trace(internal_index f, const Barycentric_coordinates& b, const FT& distance, Visitor& visitor) const
   {
-    const Point_3 from = point(f, b);
     auto is_the_distance_long = [&](const std::vector<Path_event>& events) {
-      return field().is_approximate() || !is_longer(from, events, distance);
+      return field().is_approximate() || !is_longer_than(events, f, b, distance);
     };
     Surface_mesh_vtp_geodesics_3::internal::backtrace_shortest_path(
       field(), f, b, [&](const Path_event& e) { report(e, visitor); }, is_the_distance_long);
   }
 
-  // Whether the polyline from `from` through the events is longer than
-  // `distance` by more than 1e-10 of it, measured in the mesh's normalized
-  // units (squares of any scale are normal) to the rounding of its points.
-  bool is_longer(const Point_3& from, const std::vector<Path_event>& events, const FT& distance) const
+  // Whether the path from b in f through the events, on the input's points,
+  // is longer than `distance` by more than 1e-10 of it and the rounding of
+  // its points (the converse of is_below_straight_line).
+  bool is_longer_than(const std::vector<Path_event>& events, internal_index f, const Barycentric_coordinates& b,
+                      const FT& distance) const
   {
-    const double scale = CGAL::to_double(m_mesh.length_scale);
-    double length = 0, rounding = 0;
-    Point_3 previous = from;
-    for(const Path_event& e : events) {
-      const Point_3 p = event_point(e);
-      double squared = 0, extent = 0;
-      for(int i = 0; i < 3; ++i) {
-        const double d = (CGAL::to_double(p[i]) - CGAL::to_double(previous[i])) * scale;
-        squared += d * d;
-        extent = (std::max)(extent, (std::max)(std::abs(CGAL::to_double(p[i])), std::abs(CGAL::to_double(previous[i]))) * scale);
-      }
-      length += std::sqrt(squared);
-      rounding += 8 * DBL_EPSILON * extent;
-      previous = p;
-    }
-    return length > CGAL::to_double(internal_length(distance)) * (1 + 1e-10) + rounding;
+    auto point = [this](internal_index v) { return internal_point(v); };
+    FT magnitude;
+    const FT length = Surface_mesh_vtp_geodesics_3::internal::polyline_length(
+      m_mesh, point, Surface_mesh_vtp_geodesics_3::internal::point_in_face(m_mesh, point, f, b), events, magnitude);
+    const FT ulps = FT(8 * DBL_EPSILON * Surface_mesh_vtp_geodesics_3::internal::relative_precision<FT>()) *
+                    FT(double(events.size()));
+    return length > internal_length(distance) * (FT(1) + FT(1e-10)) + ulps * magnitude;
   }
 
   // From v as a corner of one of its faces (an isolated vertex has no path).
@@ -1384,15 +1374,6 @@ private:
     if(m_mesh.corner_begin[v] == m_mesh.corner_begin[v + 1]) return;
     const internal_index h = m_mesh.corners[m_mesh.corner_begin[v]];
     trace(h / 3, Surface_mesh_vtp_geodesics_3::internal::corner_barycentric<FT>(h), distance, visitor);
-  }
-
-  Point_3 event_point(const Path_event& e) const
-  {
-    switch(e.kind) {
-    case Path_event::Kind::edge_crossing: return point(m_halfedges[e.halfedge], e.t);
-    case Path_event::Kind::vertex: return point(m_vertices[e.vertex]);
-    default: return point(e.face, e.barycentric);
-    }
   }
 
   template <class Visitor>

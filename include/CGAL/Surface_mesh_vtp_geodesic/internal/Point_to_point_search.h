@@ -100,6 +100,37 @@ Internal_point<FT> point_of(const Compact_triangle_mesh<FT>& mesh, const VertexP
   return p.is_vertex() ? point(p.vertex) : point_in_face(mesh, point, p.face, p.barycentric);
 }
 
+// The point a path passes at event e.
+template <class FT, class VertexPoint>
+Internal_point<FT> point_of(const Compact_triangle_mesh<FT>& mesh, const VertexPoint& point, const Path_event<FT>& e)
+{
+  switch(e.kind) {
+  case Path_event<FT>::Kind::vertex: return point(e.vertex);
+  case Path_event<FT>::Kind::source_in_face: return point_in_face(mesh, point, e.face, e.barycentric);
+  default: break;
+  }
+  const Internal_point<FT> a = point(mesh.origin[e.halfedge]), b = point(mesh.origin[next_halfedge(e.halfedge)]);
+  return Internal_point<FT>{{(FT(1) - e.t) * a[0] + e.t * b[0], (FT(1) - e.t) * a[1] + e.t * b[1], (FT(1) - e.t) * a[2] + e.t * b[2]}};
+}
+
+// The length of the polyline from `from` through the points of `events`;
+// `magnitude` is set to its largest coordinate (the scale of their rounding).
+template <class FT, class VertexPoint>
+FT polyline_length(const Compact_triangle_mesh<FT>& mesh, const VertexPoint& point, const Internal_point<FT>& from,
+                   const std::vector<Path_event<FT> >& events, FT& magnitude)
+{
+  FT length = FT(0);
+  magnitude = FT(0);
+  Internal_point<FT> previous = from;
+  for(const Path_event<FT>& e : events) {
+    const Internal_point<FT> q = point_of(mesh, point, e);
+    length += straight_distance(previous, q);
+    for(int i = 0; i < 3; ++i) magnitude = (std::max)(magnitude, (std::max)(CGAL::abs(previous[i]), CGAL::abs(q[i])));
+    previous = q;
+  }
+  return length;
+}
+
 // `point(v)` gives the point of internal vertex v in internal units.
 template <class FT, class Traits, class VertexPoint>
 class Point_to_point_search
@@ -198,17 +229,6 @@ private:
 
   Point point_of(const Point_source<FT>& p) const { return internal::point_of(m_mesh, m_point, p); }
 
-  Point point_of(const Event& e) const
-  {
-    switch(e.kind) {
-    case Event::Kind::vertex: return m_point(e.vertex);
-    case Event::Kind::source_in_face: return point_in_face(m_mesh, m_point, e.face, e.barycentric);
-    default: break;
-    }
-    const Point a = m_point(m_mesh.origin[e.halfedge]), b = m_point(m_mesh.origin[next_halfedge(e.halfedge)]);
-    return Point{{(FT(1) - e.t) * a[0] + e.t * b[0], (FT(1) - e.t) * a[1] + e.t * b[1], (FT(1) - e.t) * a[2] + e.t * b[2]}};
-  }
-
   // The walk from p back to the source of `field`.
   static void trace(const Field& field, const Point_source<FT>& p, std::vector<Event>& events)
   {
@@ -237,14 +257,8 @@ private:
     const bool ends_at_t = t.is_vertex() ? last.kind == Event::Kind::vertex && last.vertex == t.vertex
                                          : last.kind == Event::Kind::source_in_face;
     if(!ends_at_t) return inf;
-    FT length = FT(0);
-    Point previous = point_of(s);
-    for(const Event& e : events) {
-      const Point q = point_of(e);
-      length += straight_distance(previous, q);
-      previous = q;
-    }
-    return length;
+    FT magnitude;
+    return polyline_length(m_mesh, m_point, point_of(s), events, magnitude);
   }
 
   const Mesh& m_mesh;

@@ -87,9 +87,8 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   for(std::size_t step = 0; step < max_steps; ++step) {
     Witness w;
     if(v != null_index) {
-      if(field.is_vertex_source(v) && field.vertex_distance(v) == FT(0)) return Walk_outcome::reached;
-      if(field.vertex_distance(v) == FT(0)) {   // on a source, not its vertex: a zero step to it
-        emit(source_event(field, v));
+      if(field.vertex_distance(v) == FT(0)) {   // at a source, or on one: a zero step to it
+        if(!field.is_vertex_source(v)) emit(source_event(field, v));
         return Walk_outcome::reached;
       }
       w = field.best_at_vertex(v, f, walked);
@@ -121,22 +120,22 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
       const FT L = mesh.length[h];
       const FT tolerance = FT(relative_vertex_snapping_tolerance()) * L;
       const FT from_origin = w.crossing - mesh.origin_x(h), to_end = mesh.end_x(h) - w.crossing;
-      const Index near = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
       // A crossing this close to a vertex is at it, if the vertex is as far
       // as the window says (its end may be placed to the rounding of a short
       // edge's frame, far nearer than the vertex); else it is crossed where
       // it is, or, right at the vertex, the walk ends.
-      const bool at_near = !(from_origin > tolerance) || !(to_end > tolerance);
-      const bool consistent = field.vertex_distance(near) <= w.value_at_crossing + slack;
-      if(at_near && !consistent && !(from_origin > FT(0) && to_end > FT(0))) return Walk_outcome::dead_end;
-      if(at_near && consistent) {
-        v = near;
-        left = field.vertex_distance(v);
-        walked.push_back(v);
-        Event e{Event::Kind::vertex};
-        e.vertex = v;
-        emit(e);
-        break;
+      if(!(from_origin > tolerance) || !(to_end > tolerance)) {
+        const Index near = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
+        if(field.vertex_distance(near) <= w.value_at_crossing + slack) {
+          v = near;
+          left = field.vertex_distance(v);
+          walked.push_back(v);
+          Event e{Event::Kind::vertex};
+          e.vertex = v;
+          emit(e);
+          break;
+        }
+        if(!(from_origin > FT(0)) || !(to_end > FT(0))) return Walk_outcome::dead_end;
       }
       const FT t = from_origin / L;
       left = w.value_at_crossing;
