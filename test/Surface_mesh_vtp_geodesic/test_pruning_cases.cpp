@@ -4,6 +4,8 @@
 // configuration where it must prune and one where it must not.
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Edge_windows.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_checking_with_vertices.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_one_split.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
@@ -13,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <iostream>
 #include <random>
@@ -45,6 +48,61 @@ W window(double b0, double b1, double px, double py, double sigma, double k0, do
 TEST(Window, stays_within_88_bytes)
 {
   EXPECT_LE(sizeof(W), 88u);
+}
+
+// The arrays of a large mesh and the recorded windows are mapped on their
+// own, in whole huge pages where that leaves at most an eighth unused.
+TEST(Huge_page_memory, an_array_takes_whole_huge_pages_only_where_few_are_unused)
+{
+  const std::size_t mib = std::size_t(1) << 20;
+  EXPECT_EQ(mapped_bytes(19 * mib / 10), 2 * mib);                // 1.9 MiB: under an eighth unused
+  EXPECT_EQ(mapped_bytes(7 * mib / 4), 7 * mib / 4);              // 1.75 MiB: a seventh would be: small pages
+  EXPECT_EQ(mapped_bytes(2 * mib + 8), 2 * mib + 4096);           // just past a huge page: the tail in small pages
+  EXPECT_EQ(mapped_bytes(15 * mib / 4), 4 * mib);
+  EXPECT_EQ(mapped_bytes(7 * mib / 2), 7 * mib / 2);
+  EXPECT_EQ(mapped_bytes(6 * mib), 6 * mib);
+  EXPECT_EQ(huge_page_size, 2 * mib);
+}
+
+TEST(Huge_page_memory, vectors_keep_their_values_across_the_threshold_and_copies)
+{
+  Huge_page_vector<double> v;
+  for(int i = 0; i < 1000000; ++i) v.push_back(0.5 * i);   // grows from the heap to mappings of 8 MB
+  Huge_page_vector<double> copy = v, other(3, 1.0);
+  other.swap(copy);
+  ASSERT_EQ(other.size(), v.size());
+  ASSERT_EQ(copy.size(), 3u);
+  for(int i = 0; i < 1000000; ++i) ASSERT_EQ(other[i], 0.5 * i);
+#if defined(CGAL_SURFACE_MESH_VTP_GEODESIC_MAPS_HUGE_PAGES)
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % (std::uintptr_t(1) << 21), 0u);
+#endif
+  v.assign(10, 2.0);   // back under the threshold, same capacity
+  EXPECT_EQ(v[9], 2.0);
+  v.clear();
+  v.shrink_to_fit();
+  EXPECT_EQ(v.capacity(), 0u);
+}
+
+TEST(Huge_page_memory, recorded_windows_span_blocks)
+{
+  Recorded_windows<double> recorded;
+  recorded.reset(4);
+  const int n = 300000;   // three blocks
+  for(int i = 0; i < n; ++i) {
+    const W w = window(0.25 * i, 0.25 * i + 0.125, 0.5, -1.0, 0.0, 0.0, 1.0);
+    recorded.add(i % 4, w, i);
+  }
+  EXPECT_EQ(recorded.size(), std::size_t(n));
+  std::size_t seen = 0;
+  for(int h = 0; h < 4; ++h)
+    recorded.for_each(h, [&](const Recorded_window<double>& r) {
+      ASSERT_EQ(r.source % 4, h);
+      ASSERT_EQ(r.b0, 0.25 * r.source);
+      ASSERT_EQ(r.b1, 0.25 * r.source + 0.125);
+      ++seen;
+    });
+  EXPECT_EQ(seen, std::size_t(n));
+  EXPECT_GE(recorded.memory_bytes(), std::size_t(n) * sizeof(Recorded_window<double>));
 }
 
 TEST(Lineage_table, exact_lineages_are_sources_and_approximate_ones_are_entries)
