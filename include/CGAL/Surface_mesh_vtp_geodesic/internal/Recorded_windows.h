@@ -12,9 +12,9 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
-#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -34,7 +34,8 @@ struct Recorded_window
 // One singly linked list per halfedge, in blocks of records: no sorting
 // after the propagation, no copying while it grows (fresh memory is what
 // costs, measured: a doubling vector took twice the time of blocks), and a
-// reset keeps the blocks for the next propagation.
+// reset keeps the blocks for the next propagation.  The blocks are large
+// ones (Huge_page_memory.h: huge pages where the system has them).
 template <class FT>
 class Recorded_windows
 {
@@ -50,7 +51,7 @@ public:
   // w, whose paths come from the source at position `source` of the request.
   void add(Index h, const Window<FT>& w, Index source)
   {
-    if((m_size >> block_bits) == m_blocks.size()) m_blocks.emplace_back(new Record[block_size]);
+    if((m_size >> block_bits) == m_blocks.size()) m_blocks.emplace_back(block_size);
     record(static_cast<Index>(m_size)) = Record{w.b0, w.b1, w.px, w.py, w.sigma, source, m_head[h]};
     m_head[h] = static_cast<Index>(m_size++);
   }
@@ -58,7 +59,9 @@ public:
   std::size_t size() const { return m_size; }
   std::size_t memory_bytes() const
   {
-    return m_blocks.size() * block_size * sizeof(Record) + m_head.capacity() * sizeof(Index);
+    std::size_t bytes = m_head.capacity() * sizeof(Index);
+    for(const Large_block<Record>& b : m_blocks) bytes += b.memory_bytes();
+    return bytes;
   }
 
   // Calls fn(record) for every window that entered the face of h through h.
@@ -69,12 +72,13 @@ public:
   }
 
 private:
-  static const std::size_t block_bits = 16, block_size = std::size_t(1) << block_bits;
+  // 6 MiB, three huge pages, of records of doubles.
+  static constexpr std::size_t block_bits = 17, block_size = std::size_t(1) << block_bits;
 
   Record& record(Index r) { return m_blocks[std::size_t(r) >> block_bits][std::size_t(r) & (block_size - 1)]; }
   const Record& record(Index r) const { return m_blocks[std::size_t(r) >> block_bits][std::size_t(r) & (block_size - 1)]; }
 
-  std::vector<std::unique_ptr<Record[]> > m_blocks;
+  std::vector<Large_block<Record> > m_blocks;
   std::size_t m_size = 0;
   std::vector<Index> m_head;
 };
