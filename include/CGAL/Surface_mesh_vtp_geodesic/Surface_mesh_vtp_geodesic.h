@@ -1028,7 +1028,7 @@ private:
                    }),
                    m_traits);
     // The internal mesh is renumbered for locality: the descriptors follow.
-    std::vector<vertex_descriptor> given_vertices(m_vertices.size(), Graph_traits::null_vertex());
+    Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<vertex_descriptor> given_vertices(m_vertices.size(), Graph_traits::null_vertex());
     given_vertices.swap(m_vertices);
     for(std::size_t i = 0; i < given_vertices.size(); ++i) m_vertices[numbering.vertex[i]] = given_vertices[i];
     for(vertex_descriptor v : vertices(m_tm)) m_vertex_index.set(v, numbering.vertex[m_vertex_index.find(v)]);
@@ -1437,9 +1437,10 @@ private:
   Geom_traits m_traits;            // held by value (see CGAL PR #6346)
   Vertex_indices m_vertex_index;
   Face_indices m_face_index;
-  std::vector<vertex_descriptor> m_vertices;       // by internal index
-  std::vector<face_descriptor> m_faces;            // by internal index
-  std::vector<halfedge_descriptor> m_halfedges;    // internal halfedge 3f + k
+  // (In huge pages for a large mesh, as the internal mesh's arrays.)
+  Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<vertex_descriptor> m_vertices;       // by internal index
+  Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<face_descriptor> m_faces;            // by internal index
+  Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<halfedge_descriptor> m_halfedges;    // internal halfedge 3f + k
   Mesh m_mesh;                     // read-only once built: distance_matrix() shares it between threads
   Propagation m_propagation{m_mesh, m_traits};
   Propagation_request m_request;

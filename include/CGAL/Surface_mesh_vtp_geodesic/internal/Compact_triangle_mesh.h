@@ -13,6 +13,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Descriptor_indices.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
@@ -53,15 +54,15 @@ struct Compact_triangle_mesh
   FT length_scale = FT(1);
   FT length_unit = FT(1);
 
-  // Per halfedge.
-  std::vector<Index> origin;     // vertex at the start of the halfedge
-  std::vector<Index> opposite_halfedge;   // null_index on the border
-  std::vector<FT> length;        // |AB|, identical on both sides of an edge
-  std::vector<FT> apex_x;        // opposite vertex C in the frame of AB:
-  std::vector<FT> apex_y;        // A = (0,0), B = (length,0), apex_y >= 0
+  // Per halfedge (the arrays of a large mesh in huge pages, see Huge_page_memory.h).
+  Huge_page_vector<Index> origin;     // vertex at the start of the halfedge
+  Huge_page_vector<Index> opposite_halfedge;   // null_index on the border
+  Huge_page_vector<FT> length;        // |AB|, identical on both sides of an edge
+  Huge_page_vector<FT> apex_x;        // opposite vertex C in the frame of AB:
+  Huge_page_vector<FT> apex_y;        // A = (0,0), B = (length,0), apex_y >= 0
   // Where windows on the halfedge measure from (see frame()): 0 at its
   // origin, 1 at its end.
-  std::vector<unsigned char> anchored_at_end;
+  Huge_page_vector<unsigned char> anchored_at_end;
 
   /*
     The frame windows on halfedge h (from A to B, apex C) are given in: x
@@ -101,8 +102,8 @@ struct Compact_triangle_mesh
   FT twin_offset(Index h) const { return is_measured_from_its_fine_end(h) ? FT(0) : length[h]; }
 
   // Per vertex: the halfedges leaving it (one per incident face corner).
-  std::vector<Index> corner_begin;
-  std::vector<Index> corners;
+  Huge_page_vector<Index> corner_begin;
+  Huge_page_vector<Index> corners;
   std::vector<unsigned char> is_pseudo_source;   // border, saddle, non-manifold, zero-area face
 
   // A vertex of a zero-area face can lie inside an edge of a face across
@@ -136,8 +137,8 @@ struct Compact_triangle_mesh
   // How build() renumbered the input for locality.
   struct Numbering
   {
-    std::vector<Index> vertex;       // by given vertex index: the internal one
-    std::vector<Index> input_face;   // by internal face: its position in faces(tm)
+    Huge_page_vector<Index> vertex;       // by given vertex index: the internal one
+    Huge_page_vector<Index> input_face;   // by internal face: its position in faces(tm)
   };
 
   // Vertex `v` of `tm` is given the index `vertex_index(v)`, in [0, nv): the
@@ -160,7 +161,7 @@ struct Compact_triangle_mesh
     opposite_halfedge.assign(nh, null_index);
 
     Descriptor_indices<TriangleMesh, halfedge_descriptor> hid(tm, halfedges(tm));
-    std::vector<halfedge_descriptor> first_halfedge;
+    Huge_page_vector<halfedge_descriptor> first_halfedge;
     first_halfedge.reserve(number_of_faces);
 
     Index f = 0;
@@ -243,9 +244,9 @@ private:
   {
     const Index nf = static_cast<Index>(number_of_faces);
     Numbering numbering;
-    std::vector<Index>& order = numbering.input_face;
+    Huge_page_vector<Index>& order = numbering.input_face;
     order.reserve(nf);
-    std::vector<Index> new_face(nf, null_index);
+    Huge_page_vector<Index> new_face(nf, null_index);
     for(Index seed = 0; seed < nf; ++seed) {
       if(new_face[seed] != null_index) continue;
       new_face[seed] = static_cast<Index>(order.size());
@@ -258,7 +259,7 @@ private:
           order.push_back(face_of(o));
         }
     }
-    std::vector<Index>& new_vertex = numbering.vertex;
+    Huge_page_vector<Index>& new_vertex = numbering.vertex;
     new_vertex.assign(number_of_vertices, null_index);
     Index next_vertex = 0;
     for(Index f : order)
@@ -268,7 +269,7 @@ private:
       if(v == null_index) v = next_vertex++;   // on no face
 
     auto new_halfedge = [&](Index h) { return 3 * new_face[face_of(h)] + h % 3; };
-    std::vector<Index> given(origin.size());
+    Huge_page_vector<Index> given(origin.size());
     for(Index h = 0; h < static_cast<Index>(given.size()); ++h) given[new_halfedge(h)] = new_vertex[origin[h]];
     origin.swap(given);
     for(Index h = 0; h < static_cast<Index>(given.size()); ++h)
@@ -343,7 +344,7 @@ private:
   void choose_frame_anchors(double ratio)
   {
     const Index nf = static_cast<Index>(number_of_faces);
-    std::vector<FT> shortest(number_of_vertices, internal::infinity<FT>());
+    Huge_page_vector<FT> shortest(number_of_vertices, internal::infinity<FT>());
     for(Index f = 0; f < nf; ++f)
       for(int k = 0; k < 3; ++k)
         for(const FT& l : { length[3 * f + k], length[3 * f + (k + 2) % 3] })
@@ -382,7 +383,7 @@ private:
     is_pseudo_source.assign(number_of_vertices, 0);
     const double proximity = traits.relative_vertex_proximity_tolerance();
     const double narrowest_corner = 6.283185307179586476925286766559 * traits.relative_saddle_angle_tolerance();
-    std::vector<unsigned char> seen(origin.size(), 0);
+    Huge_page_vector<unsigned char> seen(origin.size(), 0);
     for(std::size_t v = 0; v < number_of_vertices; ++v) {
       const Index b = corner_begin[v], e = corner_begin[v + 1];
       if(b == e) continue;

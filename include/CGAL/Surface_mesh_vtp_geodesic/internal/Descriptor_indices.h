@@ -17,6 +17,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
 #include <CGAL/boost/graph/properties.h>
@@ -71,7 +72,7 @@ public:
   std::size_t memory_bytes() const { return m_index.capacity() * sizeof(Index); }
 
 private:
-  std::vector<Index> m_index;
+  Huge_page_vector<Index> m_index;
 };
 
 template <class Graph, class Descriptor>

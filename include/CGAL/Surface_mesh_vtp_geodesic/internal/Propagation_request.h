@@ -12,6 +12,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Goal_bound.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Recorded_windows.h>
@@ -41,9 +42,9 @@ struct Propagation_request
 template <class FT>
 struct Propagation_result
 {
-  std::vector<FT> distance;
-  std::vector<Index> nearest_source;   // position in the request's sources
-  std::vector<FT> error_bound;         // how far below the true distance each may be (0 when exact)
+  Huge_page_vector<FT> distance;
+  Huge_page_vector<Index> nearest_source;   // position in the request's sources
+  Huge_page_vector<FT> error_bound;         // how far below the true distance each may be (0 when exact)
   FT exact_bound = internal::infinity<FT>();
   Recorded_windows<FT> windows;        // empty unless requested
 };

@@ -15,6 +15,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Edge_windows.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_one_split.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Wavefront.h>
@@ -35,18 +36,18 @@ template <class FT>
 struct Propagation_state
 {
   // Per vertex.
-  std::vector<unsigned char> popped;
+  Huge_page_vector<unsigned char> popped;
   // Vertices that emit windows besides the mesh's pseudo-sources: the
   // vertex sources, and the corners a point source is too close to for the
   // directions of its rays through them to be accurate.
-  std::vector<unsigned char> emits;
-  std::vector<FT> emitted_sigma;         // the distance a vertex last emitted windows at
-  std::vector<unsigned char> is_target;
+  Huge_page_vector<unsigned char> emits;
+  Huge_page_vector<FT> emitted_sigma;         // the distance a vertex last emitted windows at
+  Huge_page_vector<unsigned char> is_target;
   std::size_t targets_left = 0;          // stop vertices not popped yet
 
   // Per face: the pop that added the face to the traversed area, 0 while it
   // is not in it (pops count from 1).
-  std::vector<std::uint32_t> visit_epoch;
+  Huge_page_vector<std::uint32_t> visit_epoch;
   std::uint32_t epoch = 1;
   bool is_visited(Index f) const { return visit_epoch[f] != 0; }
   bool secondary = false;                // propagating inside the area rather than across the new faces

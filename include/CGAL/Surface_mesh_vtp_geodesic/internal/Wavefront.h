@@ -15,6 +15,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
@@ -124,7 +125,7 @@ public:
 
 private:
   typedef std::pair<FT, Index> Entry;   // key, then vertex or face
-  typedef std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > Queue;
+  typedef std::priority_queue<Entry, Huge_page_vector<Entry>, std::greater<Entry> > Queue;
 
   template <class Outdated>
   static bool pop(Queue& queue, Index& i, Outdated outdated)
@@ -139,9 +140,9 @@ private:
     return false;
   }
 
-  std::vector<Window_list> m_waiting;   // per halfedge
+  Huge_page_vector<Window_list> m_waiting;   // per halfedge
   std::size_t m_waiting_lists = 0;
-  std::vector<unsigned char> m_is_listed;   // per halfedge: in m_listed
+  Huge_page_vector<unsigned char> m_is_listed;   // per halfedge: in m_listed
   std::vector<Index> m_listed;              // a superset of the halfedges where a list waits
   Queue m_vertices;   // vertex-sorted: tentative distances; face-sorted: only for lower_bound
   Queue m_faces;      // face-sorted: the distance to the apex through the windows that wait in front

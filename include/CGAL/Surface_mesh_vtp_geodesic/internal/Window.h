@@ -10,6 +10,8 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
+
 #include <CGAL/assertions.h>
 
 #include <algorithm>
@@ -213,7 +215,7 @@ public:
   }
 
 private:
-  std::vector<Window> m_windows;
+  Huge_page_vector<Window> m_windows;
   std::vector<Index> m_free;
   std::size_t m_live = 0;
   std::size_t m_peak_live = 0;

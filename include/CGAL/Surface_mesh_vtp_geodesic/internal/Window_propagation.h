@@ -586,7 +586,7 @@ private:
     const FT L = m_mesh.length[h];
     const Index va = m_mesh.origin[h], vb = m_mesh.origin[hn], vc = m_mesh.origin[hp];
     const bool from_end = m_mesh.anchored_at_end[target];
-    const std::vector<FT>& D = *m_distance;
+    const Huge_page_vector<FT>& D = *m_distance;
     Output_frame& o = m_frame;
     o.left = left;
     o.target = target;
@@ -975,9 +975,9 @@ private:
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
 
   // The request and result of the propagation under way.
-  std::vector<FT>* m_distance = nullptr;
-  std::vector<Index>* m_nearest_source = nullptr;
-  std::vector<FT>* m_error = nullptr;
+  Huge_page_vector<FT>* m_distance = nullptr;
+  Huge_page_vector<Index>* m_nearest_source = nullptr;
+  Huge_page_vector<FT>* m_error = nullptr;
   Merging_tolerance<FT> m_approximation;
   FT m_maximum_distance = infinity();
   const Goal_bound<FT>* m_goal = nullptr;
