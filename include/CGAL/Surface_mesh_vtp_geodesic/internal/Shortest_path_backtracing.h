@@ -84,6 +84,14 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;
   const FT slack = FT(1000) * field.tie() * start;
   FT left = start;               // the distance the steps so far leave to walk
+  auto step_to_vertex = [&](Index to) {
+    v = to;
+    left = field.vertex_distance(v);
+    walked.push_back(v);
+    Event e{Event::Kind::vertex};
+    e.vertex = v;
+    emit(e);
+  };
   for(std::size_t step = 0; step < max_steps; ++step) {
     Witness w;
     if(v != null_index) {
@@ -106,15 +114,9 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
       emit(e);
       return Walk_outcome::reached;
     }
-    case Witness::Kind::vertex: {
-      v = w.vertex;
-      left = field.vertex_distance(v);
-      walked.push_back(v);
-      Event e{Event::Kind::vertex};
-      e.vertex = v;
-      emit(e);
+    case Witness::Kind::vertex:
+      step_to_vertex(w.vertex);
       break;
-    }
     case Witness::Kind::window: {
       const Index h = w.halfedge;
       const FT L = mesh.length[h];
@@ -127,12 +129,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
       if(!(from_origin > tolerance) || !(to_end > tolerance)) {
         const Index near = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
         if(field.vertex_distance(near) <= w.value_at_crossing + slack) {
-          v = near;
-          left = field.vertex_distance(v);
-          walked.push_back(v);
-          Event e{Event::Kind::vertex};
-          e.vertex = v;
-          emit(e);
+          step_to_vertex(near);
           break;
         }
         if(!(from_origin > FT(0)) || !(to_end > FT(0))) return Walk_outcome::dead_end;
