@@ -979,6 +979,9 @@ private:
   typedef Surface_mesh_vtp_geodesics_3::internal::Path_event<FT> Path_event;
   typedef Surface_mesh_vtp_geodesics_3::internal::Descriptor_indices<TriangleMesh, vertex_descriptor> Vertex_indices;
   typedef Surface_mesh_vtp_geodesics_3::internal::Descriptor_indices<TriangleMesh, face_descriptor> Face_indices;
+  // In huge pages for a large mesh, as the internal mesh's arrays.
+  template <class T>
+  using Huge_page_vector = Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<T>;
 
   // Whether an output iterator accepts a `Written`, where its type tells:
   // the container's value type for insert iterators, the pointee for a
@@ -1028,7 +1031,7 @@ private:
                    }),
                    m_traits);
     // The internal mesh is renumbered for locality: the descriptors follow.
-    Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<vertex_descriptor> given_vertices(m_vertices.size(), Graph_traits::null_vertex());
+    Huge_page_vector<vertex_descriptor> given_vertices(m_vertices.size(), Graph_traits::null_vertex());
     given_vertices.swap(m_vertices);
     for(std::size_t i = 0; i < given_vertices.size(); ++i) m_vertices[numbering.vertex[i]] = given_vertices[i];
     for(vertex_descriptor v : vertices(m_tm)) m_vertex_index.set(v, numbering.vertex[m_vertex_index.find(v)]);
@@ -1437,10 +1440,9 @@ private:
   Geom_traits m_traits;            // held by value (see CGAL PR #6346)
   Vertex_indices m_vertex_index;
   Face_indices m_face_index;
-  // (In huge pages for a large mesh, as the internal mesh's arrays.)
-  Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<vertex_descriptor> m_vertices;       // by internal index
-  Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<face_descriptor> m_faces;            // by internal index
-  Surface_mesh_vtp_geodesics_3::internal::Huge_page_vector<halfedge_descriptor> m_halfedges;    // internal halfedge 3f + k
+  Huge_page_vector<vertex_descriptor> m_vertices;       // by internal index
+  Huge_page_vector<face_descriptor> m_faces;            // by internal index
+  Huge_page_vector<halfedge_descriptor> m_halfedges;    // internal halfedge 3f + k
   Mesh m_mesh;                     // read-only once built: distance_matrix() shares it between threads
   Propagation m_propagation{m_mesh, m_traits};
   Propagation_request m_request;
