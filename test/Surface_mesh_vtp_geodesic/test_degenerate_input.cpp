@@ -360,9 +360,9 @@ TEST(Zero_area_faces, sources_inside_edges_of_the_faces_beyond_slivers)
 // kept); the refusals left are open.
 TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
 {
-  for(const std::pair<const char*, int> mesh_and_least_traced : { std::make_pair("flat_square_with_slivers_37.off", 4590),
-                                                                   std::make_pair("flat_square_with_a_needle_fan_35.off", 9170),
-                                                                   std::make_pair("flat_square_with_slivers_43.off", 4265) }) {
+  for(const std::pair<const char*, int> mesh_and_least_traced : { std::make_pair("flat_square_with_slivers_37.off", 4620),
+                                                                   std::make_pair("flat_square_with_a_needle_fan_35.off", 9205),
+                                                                   std::make_pair("flat_square_with_slivers_43.off", 4380) }) {
     const char* name = mesh_and_least_traced.first;
     Mesh m;
     ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok);
@@ -386,7 +386,9 @@ TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
         EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-10) << name << ", from vertex " << s << " to " << v;
       }
     }
-    EXPECT_GE(traced, mesh_and_least_traced.second) << name;   // 4,597 of 4,761, 9,175 of 9,216, 4,271 of 4,761
+    // 4,625 of 4,761, 9,209 of 9,216, 4,388 of 4,761 (a walk to the smallest
+    // terms only: 4,597, 9,175, 4,271).
+    EXPECT_GE(traced, mesh_and_least_traced.second) << name;
   }
 }
 

@@ -55,105 +55,189 @@ Path_event<FT> source_event(const Surface_distance_field<FT>& field, Index v)
   return e;
 }
 
-// The walk from b in f to a source, each step to the smallest term; the
-// events go to `events`.  A dead end: no term left, more steps than a
-// shortest path needs, or a step to a point whose smallest term is longer
-// than what the step left (the window that led there is not where rounding
-// put its parent: on needles and slivers; the path would be longer than
-// the distance).  Merged windows give terms to within their error bounds:
-// an approximate walk is not held to that.
-template <class FT>
+// The walk from b in f to a source; the events go to `events`.  A step
+// follows a term no longer than what the steps so far leave to walk (else
+// the path would be longer than the distance: the window that led there is
+// not where rounding put its parent, on needles and slivers).  Each step
+// takes the smallest term; the walk ends where no term is left within that
+// bound or `accepts(events)` refuses the path it found.  With `search`, it
+// then goes back to the last place where other terms were within the bound
+// and follows the next smallest: a depth-first search of tied terms (on
+// slivers and needles a term that ties the smallest may be the one that
+// leads to a source), a few per place and within budgets of places, ways
+// back and steps.  Merged windows give terms to within their error bounds:
+// an approximate walk is not held to that bound, and takes the smallest
+// term only.
+template <class FT, class Accepts>
 Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, std::array<FT, 3> b,
-                              std::vector<Path_event<FT> >& events)
+                              std::vector<Path_event<FT> >& events, const Accepts& accepts, bool search)
 {
-  auto emit = [&](const Path_event<FT>& e) { events.push_back(e); };
   typedef Distance_witness<FT> Witness;
   typedef Path_event<FT> Event;
+  typedef std::pair<Witness, Index> Term;   // a term and the face it lies in
   const Compact_triangle_mesh<FT>& mesh = field.mesh();
 
-  Index v = null_index;   // the walk is at vertex v, or at b in f
-  for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) v = mesh.origin[3 * f + k];
-  // Start in the face the witness lies in (another one for a point of a zero-area face).
-  const FT start = v != null_index ? field.vertex_distance(v) : field.best_at_point(f, b).value;
-  if(!field.is_exact(start)) return Walk_outcome::unreachable;
-  if(start == FT(0)) return Walk_outcome::reached;   // at a source: the path is the point itself
-
-  Index excluded = null_index;   // the halfedge the walk just crossed, seen from the new face
-  std::vector<Index> walked;     // the vertices passed
-  if(v != null_index) walked.push_back(v);
-  const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;
-  const FT slack = FT(1000) * field.tie() * start;
-  FT left = start;               // the distance the steps so far leave to walk
-  auto step_to_vertex = [&](Index to) {
-    v = to;
-    left = field.vertex_distance(v);
-    walked.push_back(v);
-    Event e{Event::Kind::vertex};
-    e.vertex = v;
-    emit(e);
+  // Where the walk is: at vertex v, or at b in f.
+  struct Place
+  {
+    Index v, f;
+    std::array<FT, 3> b;
+    Index excluded;   // the halfedge the walk just crossed, seen from the new face
+    FT left;          // the distance the steps so far leave to walk
   };
-  for(std::size_t step = 0; step < max_steps; ++step) {
-    Witness w;
-    if(v != null_index) {
-      if(field.vertex_distance(v) == FT(0)) {   // at a source, or on one: a zero step to it
-        if(!field.is_vertex_source(v)) emit(source_event(field, v));
-        return Walk_outcome::reached;
-      }
-      w = field.best_at_vertex(v, f, walked);
-    } else {
-      w = field.best_in_face(f, b, excluded, null_index, walked);
+  Place at{null_index, f, b, null_index, FT(0)};
+  for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) at.v = mesh.origin[3 * f + k];
+  // Start in the face the witness lies in (another one for a point of a zero-area face).
+  at.left = at.v != null_index ? field.vertex_distance(at.v) : field.best_at_point(at.f, at.b).value;
+  if(!field.is_exact(at.left)) return Walk_outcome::unreachable;
+  events.clear();
+  if(at.left == FT(0)) return accepts(events) ? Walk_outcome::reached : Walk_outcome::dead_end;   // at a source
+
+  std::vector<Index> walked;   // the vertices passed
+  if(at.v != null_index) walked.push_back(at.v);
+  // A place where more than one term was within the bound, with the terms
+  // not yet followed (the next one last) and what a step back restores.
+  struct Fork
+  {
+    Place place;
+    std::size_t events, walked;
+    std::vector<Term> others;
+  };
+  std::vector<Fork> forks;
+  const std::size_t max_forks = 64;    // held at once: beyond, a walk through a cluster of ties follows the smallest term
+  const std::size_t max_others = 4;    // terms kept at a fork
+  std::size_t ways_back = 64;          // the other terms followed, at most
+  const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;   // in all
+  const FT slack = FT(1000) * field.tie() * at.left;
+  std::vector<Term> terms;
+
+  // The term to follow from here, the smallest as best_in_face and
+  // best_at_vertex choose it; the others within the bound make a fork.
+  auto choose = [&](Term& chosen) {
+    const FT bound = at.left + slack;
+    if(!search || field.is_approximate()) {
+      chosen.second = at.f;
+      chosen.first = at.v != null_index ? field.best_at_vertex(at.v, chosen.second, walked)
+                                        : field.best_in_face(at.f, at.b, at.excluded, null_index, walked);
+      return chosen.first.kind != Witness::Kind::none && (field.is_approximate() || chosen.first.value <= bound);
     }
-    if(w.kind != Witness::Kind::none && w.value > left + slack && !field.is_approximate()) return Walk_outcome::dead_end;
+    const auto cutoff = [&] { return bound; };
+    terms.clear();
+    if(at.v != null_index)
+      field.for_each_term_at_vertex(at.v, walked, cutoff, [&](const Witness& w, Index g) { terms.push_back(Term(w, g)); });
+    else
+      field.for_each_term_in_face(at.f, at.b, at.excluded, null_index, walked, cutoff,
+                                  [&](const Witness& w) { terms.push_back(Term(w, at.f)); });
+    if(terms.empty()) return false;
+    std::size_t best = 0;
+    for(std::size_t i = 1; i < terms.size(); ++i)
+      if(field.replaces(terms[i].first.value, terms[i].first.zero_step, terms[best].first)) best = i;
+    chosen = terms[best];
+    terms.erase(terms.begin() + best);
+    if(!terms.empty() && forks.size() < max_forks) {
+      // The smallest few, the smallest last.
+      const auto larger = [](const Term& p, const Term& q) { return q.first.value < p.first.value; };
+      if(terms.size() > max_others) {
+        std::nth_element(terms.begin(), terms.end() - max_others, terms.end(), larger);
+        terms.erase(terms.begin(), terms.end() - max_others);
+      }
+      std::sort(terms.begin(), terms.end(), larger);
+      forks.push_back(Fork{at, events.size(), walked.size(), terms});
+    }
+    return true;
+  };
+  // Back to the last fork with a term left, as the walk was there; false if there is none.
+  auto back_to_a_fork = [&](Term& next) {
+    while(!forks.empty() && forks.back().others.empty()) forks.pop_back();
+    if(forks.empty() || ways_back == 0) return false;
+    --ways_back;
+    Fork& k = forks.back();
+    at = k.place;
+    events.resize(k.events);
+    walked.resize(k.walked);
+    next = k.others.back();
+    k.others.pop_back();
+    return true;
+  };
+  auto step_to_vertex = [&](Index to) {
+    at.v = to;
+    at.left = field.vertex_distance(to);
+    walked.push_back(to);
+    Event e{Event::Kind::vertex};
+    e.vertex = to;
+    events.push_back(e);
+  };
+  enum class Step { moved, reached, stuck };
+  // Takes the step the term says, from where the walk is.
+  auto follow = [&](const Term& term) {
+    const Witness& w = term.first;
+    at.f = term.second;
     switch(w.kind) {
     case Witness::Kind::none:
-      return Walk_outcome::dead_end;
+      return Step::stuck;
     case Witness::Kind::source: {
       Event e{Event::Kind::source_in_face};
-      e.face = f;
+      e.face = at.f;
       e.barycentric = w.source_barycentric;
-      emit(e);
-      return Walk_outcome::reached;
+      events.push_back(e);
+      return accepts(events) ? Step::reached : Step::stuck;
     }
     case Witness::Kind::vertex:
       step_to_vertex(w.vertex);
+      return Step::moved;
+    case Witness::Kind::window:
       break;
-    case Witness::Kind::window: {
-      const Index h = w.halfedge;
-      const FT L = mesh.length[h];
-      const FT tolerance = FT(relative_vertex_snapping_tolerance()) * L;
-      const FT from_origin = w.crossing - mesh.origin_x(h), to_end = mesh.end_x(h) - w.crossing;
-      // A crossing this close to a vertex is at it, if the vertex is as far
-      // as the window says (its end may be placed to the rounding of a short
-      // edge's frame, far nearer than the vertex); else it is crossed where
-      // it is, or, right at the vertex, the walk ends.
-      if(!(from_origin > tolerance) || !(to_end > tolerance)) {
-        const Index near = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
-        if(field.vertex_distance(near) <= w.value_at_crossing + slack) {
-          step_to_vertex(near);
-          break;
-        }
-        if(!(from_origin > FT(0)) || !(to_end > FT(0))) return Walk_outcome::dead_end;
+    }
+    const Index h = w.halfedge;
+    const FT L = mesh.length[h];
+    const FT tolerance = FT(relative_vertex_snapping_tolerance()) * L;
+    const FT from_origin = w.crossing - mesh.origin_x(h), to_end = mesh.end_x(h) - w.crossing;
+    // A crossing this close to a vertex is at it, if the vertex is as far
+    // as the window says (its end may be placed to the rounding of a short
+    // edge's frame, far nearer than the vertex); else it is crossed where
+    // it is, or, right at the vertex, this way ends.
+    if(!(from_origin > tolerance) || !(to_end > tolerance)) {
+      const Index near = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
+      if(field.vertex_distance(near) <= w.value_at_crossing + slack) {
+        step_to_vertex(near);
+        return Step::moved;
       }
-      const FT t = from_origin / L;
-      left = w.value_at_crossing;
-      Event e{Event::Kind::edge_crossing};
-      e.halfedge = h;
-      e.t = t;
-      emit(e);
-      // Continue in the face the window came from, at the same point.
-      const Index o = mesh.opposite_halfedge[h];
-      if(o == null_index)
-        throw std::runtime_error("Surface_mesh_vtp_geodesic: a window entered a face through a border edge");
-      f = face_of(o);
-      const int j = o % 3;   // o runs from the end of h to its origin
-      b[j] = t;
-      b[(j + 1) % 3] = FT(1) - t;
-      b[(j + 2) % 3] = FT(0);
-      excluded = o;
-      v = null_index;
-      break;
+      if(!(from_origin > FT(0)) || !(to_end > FT(0))) return Step::stuck;
     }
+    const FT t = from_origin / L;
+    Event e{Event::Kind::edge_crossing};
+    e.halfedge = h;
+    e.t = t;
+    events.push_back(e);
+    // Continue in the face the window came from, at the same point.
+    const Index o = mesh.opposite_halfedge[h];
+    if(o == null_index)
+      throw std::runtime_error("Surface_mesh_vtp_geodesic: a window entered a face through a border edge");
+    at.f = face_of(o);
+    const int j = o % 3;   // o runs from the end of h to its origin
+    at.b[j] = t;
+    at.b[(j + 1) % 3] = FT(1) - t;
+    at.b[(j + 2) % 3] = FT(0);
+    at.excluded = o;
+    at.v = null_index;
+    at.left = w.value_at_crossing;
+    return Step::moved;
+  };
+
+  for(std::size_t step = 0; step < max_steps; ++step) {
+    Step s = Step::stuck;
+    Term term;
+    if(at.v != null_index && field.vertex_distance(at.v) == FT(0)) {   // at a source, or on one: a zero step to it
+      if(!field.is_vertex_source(at.v)) events.push_back(source_event(field, at.v));
+      if(accepts(events)) return Walk_outcome::reached;
+    } else if(choose(term)) {
+      s = follow(term);
     }
+    for(; s == Step::stuck && step < max_steps; ++step) {
+      if(!back_to_a_fork(term)) return Walk_outcome::dead_end;
+      s = follow(term);
+    }
+    if(s == Step::reached) return Walk_outcome::reached;
   }
   return Walk_outcome::dead_end;
 }
@@ -208,9 +292,11 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, c
 {
   typedef Path_event<FT> Event;
   std::vector<Event> events;
-  Walk_outcome o = walk_to_a_source(field, f, b, events);
+  // The search gathers every tied term at each step: only where the walk
+  // to the smallest ones failed.
+  Walk_outcome o = walk_to_a_source(field, f, b, events, accepts, false);
+  if(o == Walk_outcome::dead_end) o = walk_to_a_source(field, f, b, events, accepts, true);
   if(o == Walk_outcome::unreachable) return false;
-  if(o == Walk_outcome::reached && !accepts(events)) o = Walk_outcome::dead_end;
   if(o == Walk_outcome::dead_end) {
     const Compact_triangle_mesh<FT>& mesh = field.mesh();
     const FT one_plus_tie = FT(1) + field.tie();

@@ -149,8 +149,20 @@ public:
   Witness best_in_face(Index f, const Barycentric& b, Index excluded_halfedge = null_index,
                        Index at_vertex = null_index, const std::vector<Index>& skipped = std::vector<Index>()) const
   {
-    auto is_skipped = [&](Index v) { return v == at_vertex || std::find(skipped.begin(), skipped.end(), v) != skipped.end(); };
     Witness best;
+    for_each_term_in_face(f, b, excluded_halfedge, at_vertex, skipped, [&] { return cutoff_for(best); },
+                          [&](const Witness& w) { if(replaces(w.value, w.zero_step, best)) best = w; });
+    return best;
+  }
+
+  // Calls visit(w) for each term of best_in_face(f, b, ...) whose value is at
+  // most cutoff() (asked again before each window term: the windows are
+  // most of the terms, and a term beyond the cutoff costs one square root).
+  template <class Cutoff, class Visit>
+  void for_each_term_in_face(Index f, const Barycentric& b, Index excluded_halfedge, Index at_vertex,
+                             const std::vector<Index>& skipped, const Cutoff& cutoff, const Visit& visit) const
+  {
+    auto is_skipped = [&](Index v) { return v == at_vertex || std::find(skipped.begin(), skipped.end(), v) != skipped.end(); };
     FT x[3], y[3];
     for(int i = 0; i < 3; ++i) point_in_halfedge_frame(m_mesh, 3 * f + i, b, x[i], y[i]);
     const bool flat = at_vertex != null_index && is_zero_area_face(m_mesh, f);   // every edge on the vertex's line
@@ -158,7 +170,7 @@ public:
       const Index h = 3 * f + i, v = m_mesh.origin[h];
       if(!is_skipped(v)) {
         const FT step = distance_to_origin(m_mesh, h, b), d = m_result.distance[v] + step;
-        if(replaces(d, is_zero_step(step, d), best)) best = vertex_term(d, v, is_zero_step(step, d));
+        if(d <= cutoff()) visit(vertex_term(d, v, is_zero_step(step, d)));
       }
       if(h == excluded_halfedge) continue;
       const bool through_vertex = at_vertex != null_index &&
@@ -168,16 +180,15 @@ public:
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
         if(through_vertex && !(CGAL::abs(c - x[i]) > at_the_vertex)) return;
-        if(best.kind != Witness::Kind::none && d > best.value + m_tie * best.value) return;   // not even a tie
+        if(d > cutoff()) return;
         // Crossing where the point is (at a copy of the vertex, at its
         // point): a zero step, as to that copy.
         const FT dx = c - x[i];
-        const bool zero_step = is_zero_step(CGAL::sqrt(dx * dx + y[i] * y[i]), d);
-        if(replaces(d, zero_step, best)) {
-          best = Witness(); best.kind = Witness::Kind::window; best.value = d; best.halfedge = h; best.crossing = c; best.source = r.source;
-          best.value_at_crossing = at_edge_point(r, c);
-          best.zero_step = zero_step;
-        }
+        Witness w;
+        w.kind = Witness::Kind::window; w.value = d; w.halfedge = h; w.crossing = c; w.source = r.source;
+        w.value_at_crossing = at_edge_point(r, c);
+        w.zero_step = is_zero_step(CGAL::sqrt(dx * dx + y[i] * y[i]), d);
+        visit(w);
       });
     }
     m_mesh.for_each_vertex_on_an_edge_of(f, [&](const typename Mesh::Vertex_on_edge& e) {
@@ -186,7 +197,7 @@ public:
       point_in_halfedge_frame(m_mesh, 3 * f, e.barycentric, vx, vy);
       const FT dx = vx - x[0], dy = vy - y[0];
       const FT step = CGAL::sqrt(dx * dx + dy * dy), d = m_result.distance[e.vertex] + step;
-      if(replaces(d, is_zero_step(step, d), best)) best = vertex_term(d, e.vertex, is_zero_step(step, d));
+      if(d <= cutoff()) visit(vertex_term(d, e.vertex, is_zero_step(step, d)));
     });
     const auto range = std::equal_range(m_face_sources.begin(), m_face_sources.end(),
                                         Face_source(f, null_index, Barycentric()), face_order);
@@ -195,9 +206,11 @@ public:
       point_in_halfedge_frame(m_mesh, 3 * f, std::get<2>(*it), sx, sy);
       const FT dx = sx - x[0], dy = sy - y[0];
       const FT d = CGAL::sqrt(dx * dx + dy * dy);
-      if(replaces(d, false, best)) { best = Witness(); best.kind = Witness::Kind::source; best.value = d; best.source = std::get<1>(*it); best.source_barycentric = std::get<2>(*it); }
+      if(!(d <= cutoff())) continue;
+      Witness w;
+      w.kind = Witness::Kind::source; w.value = d; w.source = std::get<1>(*it); w.source_barycentric = std::get<2>(*it);
+      visit(w);
     }
-    return best;
   }
 
   // Where the distance of vertex v comes from: the smallest term at v over
@@ -206,9 +219,19 @@ public:
   Witness best_at_vertex(Index v, Index& face, const std::vector<Index>& skipped = std::vector<Index>()) const
   {
     Witness best;
-    auto search = [&](Index g, const Barycentric& b) {
-      const Witness w = best_in_face(g, b, null_index, v, skipped);
+    for_each_term_at_vertex(v, skipped, [&] { return cutoff_for(best); }, [&](const Witness& w, Index g) {
       if(replaces(w.value, w.zero_step, best)) { best = w; face = g; }
+    });
+    return best;
+  }
+
+  // Calls visit(w, face) for each term of best_at_vertex(v, ...) whose value
+  // is at most cutoff(), with the face it lies in.
+  template <class Cutoff, class Visit>
+  void for_each_term_at_vertex(Index v, const std::vector<Index>& skipped, const Cutoff& cutoff, const Visit& visit) const
+  {
+    auto search = [&](Index g, const Barycentric& b) {
+      for_each_term_in_face(g, b, null_index, v, skipped, cutoff, [&](const Witness& w) { visit(w, g); });
     };
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
       const Index h = m_mesh.corners[c], f = face_of(h);
@@ -216,7 +239,17 @@ public:
       else search(f, corner_barycentric<FT>(h));
     }
     m_mesh.for_each_edge_holding_vertex(v, [&](const typename Mesh::Vertex_on_edge& e) { search(e.face, e.barycentric); });
-    return best;
+  }
+
+  // Whether a term of value d replaces best.  At a tie, a term that moves
+  // the walk wins over a step to another vertex at the same point: two
+  // vertices at one point tie, and the walk could go from one to the other
+  // and on into a dead end beyond (a zero-length edge of a zero-area face).
+  bool replaces(const FT& d, bool zero_step, const Witness& best) const
+  {
+    if(best.kind == Witness::Kind::none || zero_step == best.zero_step) return d < best.value;
+    const FT tie = m_tie * best.value;
+    return zero_step ? d < best.value - tie : d <= best.value + tie;
   }
 
   // The shortest path from the source of r through its interval to (x, y),
@@ -248,15 +281,10 @@ public:
 private:
   typedef std::tuple<Index, Index, Barycentric> Face_source;   // face, source, point in the face
 
-  // Whether a term of value d replaces best.  At a tie, a term that moves
-  // the walk wins over a step to another vertex at the same point: two
-  // vertices at one point tie, and the walk could go from one to the other
-  // and on into a dead end beyond (a zero-length edge of a zero-area face).
-  bool replaces(const FT& d, bool zero_step, const Witness& best) const
+  // No term above this can replace best (see replaces).
+  FT cutoff_for(const Witness& best) const
   {
-    if(best.kind == Witness::Kind::none || zero_step == best.zero_step) return d < best.value;
-    const FT tie = m_tie * best.value;
-    return zero_step ? d < best.value - tie : d <= best.value + tie;
+    return best.kind == Witness::Kind::none ? internal::infinity<FT>() : best.value + m_tie * best.value;
   }
 
   // A step to a vertex at the same point, up to the rounding of the frames
