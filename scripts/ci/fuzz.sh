@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI: builds the two libFuzzer targets of fuzz/ (clang, AddressSanitizer and
+# CI: builds the three libFuzzer targets of fuzz/ (clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer) in build-fuzz and runs each from its committed
 # corpus (fuzz/corpus/<target>, copied: new inputs do not go into the tree)
 # with the fixed seed SMVG_FUZZ_SEED (default 1) for a fixed number of inputs
@@ -19,11 +19,12 @@ if ! command -v "$cxx" >/dev/null; then
 fi
 cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER="$cxx" >/dev/null
 cmake --build build-fuzz -j2
-for target in fuzz_read_mesh fuzz_random_mesh; do
+for target in fuzz_read_mesh fuzz_random_mesh fuzz_flat_slivers; do
   # From the committed corpus, the first 80,000 inputs of seed 1 are green (the
   # open findings of fuzz/README.md lie beyond).
   runs=80000
   if [ "$target" = fuzz_random_mesh ]; then runs=2000; fi   # each input runs SMSP too
+  if [ "$target" = fuzz_flat_slivers ]; then runs=4000; fi  # up to 40 propagations each
   corpus="$(mktemp -d)"
   trap 'rm -rf "$corpus"' EXIT
   cp -r "fuzz/corpus/$target/." "$corpus/"
