@@ -341,6 +341,31 @@ TEST(Zero_area_faces, sources_inside_edges_of_the_faces_beyond_slivers)
   }
 }
 
+// Found by fuzz_flat_slivers: a square with slivers, tilted out of its plane,
+// where vertex 10 came out 2.3e-11 farther from vertex 6 than the straight
+// line (3.0e-11 relative; right with MPFR, and in z = 0).  The source lies
+// 4.6e-17 from the line of an edge 0.71 long whose apex C is 5.6e-10 away:
+// Rule 1 found another window 2.2e-17 shorter to C, "shorter" for distances
+// of 5.6e-10, and cut the source's window at that one's separating point, an
+// ulp from its own, which from 4.6e-17 is a fan of 20 degrees.  Distances to
+// C there are known to ulps of the edge, not of themselves: Rule 1 takes
+// differences below 8 ulps of the edge's length for ties.  Every vertex from
+// every vertex is the straight line.
+TEST(Zero_area_faces, rule_1_leaves_the_fan_of_a_source_an_ulp_from_an_edge_found_by_fuzzing)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_slivers_tilted_fuzzed.off", m),
+            Load_status::ok);
+  const double tol = 1e-12 * bbox_diagonal(m);
+  for(vertex_descriptor v : vertices(m)) {
+    Geodesic g(m);
+    g.add_source(v);
+    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    for(vertex_descriptor w : vertices(m))
+      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << "from vertex " << v << " to " << w;
+  }
+}
+
 // The paths on the first of those meshes and on the needle fan below, from
 // every vertex to every vertex.  The walk back from term to term reached
 // points where the windows that led there had no parent, and went on by

@@ -472,6 +472,7 @@ private:
     }
     if(best_lineage != null_index)
       update_distance(vc, best, m_state.lineages.source(best_lineage), m_state.lineages.error(best_lineage));
+    const FT frame_rounding = m_rounding * L;
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
     if(Rules::one_angle_one_split)
@@ -499,9 +500,14 @@ private:
         const FT& t = a.t;
         // The rays of w may not cross the segment from S to C: Rule 1 with
         // the list's separating point, or the occupant's path (one angle one
-        // split).  Windows tied with the best one at C are not cut (see the margin).
+        // split).  Windows tied with the best one at C are not cut (see the
+        // margin), nor those within the rounding of the frame, 8 ulps of the
+        // edge's length: distances to C far shorter than the edge (from a
+        // source next to it) are known to that, not to ulps of their own,
+        // and a cut at an S an ulp from t takes a wide fan of directions
+        // from a source an ulp from the edge's line.
         const bool cut = Rules::one_angle_one_split ? m_barrier[k].first
-                                                    : Rules::rule_1 && m_margin.shorter(best, a.distance);
+                                                    : Rules::rule_1 && m_margin.shorter(best + frame_rounding, a.distance);
         const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
         std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
         ++k;
