@@ -104,7 +104,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     std::vector<Term> others;
   };
   std::vector<Fork> forks;
-  const std::size_t max_forks = 64;    // held at once: beyond, a walk through a cluster of ties follows the smallest term
+  const std::size_t max_forks = 64;    // held at once: beyond, a walk through ties takes the smallest term
   const std::size_t max_others = 4;    // terms kept at a fork
   std::size_t ways_back = 64;          // the other terms followed, at most
   const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;   // in all
@@ -124,7 +124,8 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     const auto cutoff = [&] { return bound; };
     terms.clear();
     if(at.v != null_index)
-      field.for_each_term_at_vertex(at.v, walked, cutoff, [&](const Witness& w, Index g) { terms.push_back(Term(w, g)); });
+      field.for_each_term_at_vertex(at.v, walked, cutoff,
+                                    [&](const Witness& w, Index g) { terms.push_back(Term(w, g)); });
     else
       field.for_each_term_in_face(at.f, at.b, at.excluded, null_index, walked, cutoff,
                                   [&](const Witness& w) { terms.push_back(Term(w, at.f)); });

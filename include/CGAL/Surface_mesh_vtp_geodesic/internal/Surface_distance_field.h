@@ -228,7 +228,8 @@ public:
   // Calls visit(w, face) for each term of best_at_vertex(v, ...) whose value
   // is at most cutoff(), with the face it lies in.
   template <class Cutoff, class Visit>
-  void for_each_term_at_vertex(Index v, const std::vector<Index>& skipped, const Cutoff& cutoff, const Visit& visit) const
+  void for_each_term_at_vertex(Index v, const std::vector<Index>& skipped, const Cutoff& cutoff,
+                               const Visit& visit) const
   {
     auto search = [&](Index g, const Barycentric& b) {
       for_each_term_in_face(g, b, null_index, v, skipped, cutoff, [&](const Witness& w) { visit(w, g); });

@@ -506,8 +506,9 @@ private:
         // source next to it) are known to that, not to ulps of their own,
         // and a cut at an S an ulp from t takes a wide fan of directions
         // from a source an ulp from the edge's line.
-        const bool cut = Rules::one_angle_one_split ? m_barrier[k].first
-                                                    : Rules::rule_1 && m_margin.shorter(best + frame_rounding, a.distance);
+        const bool cut = Rules::one_angle_one_split
+                           ? m_barrier[k].first
+                           : Rules::rule_1 && m_margin.shorter(best + frame_rounding, a.distance);
         const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
         std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
         ++k;
