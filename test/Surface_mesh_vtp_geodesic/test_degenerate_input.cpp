@@ -366,6 +366,30 @@ TEST(Zero_area_faces, rule_1_leaves_the_fan_of_a_source_an_ulp_from_an_edge_foun
   }
 }
 
+// Found by fuzz_flat_slivers, with the Rule 1 case fixed: a flat square whose
+// source (vertex 5) lies 1e-18 from vertex 12 and 1.4e-9 from a corner;
+// vertex 14, 0.001 away, came out 4.1e-10 too far (4.1e-7 relative).  On an
+// edge 0.5 long, the source's window ended 1e-9 from the corner, with a
+// length there 5.6e-17 shorter than that of the window from vertex 12, whose
+// interval ran on along the edge: "shorter" by the relative margin for
+// lengths of 7e-10, so the source's boundary ray trimmed the other's rays
+// beyond, which, from the same point, never cross it.  Pairwise checks take
+// differences below 8 ulps of the edge's length for ties.
+TEST(Zero_area_faces, pairwise_checks_between_copies_of_a_source_found_by_fuzzing)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_a_source_beside_a_copy_fuzzed.off", m),
+            Load_status::ok);
+  const double tol = 1e-12 * bbox_diagonal(m);
+  for(vertex_descriptor v : vertices(m)) {
+    Geodesic g(m);
+    g.add_source(v);
+    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    for(vertex_descriptor w : vertices(m))
+      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << "from vertex " << v << " to " << w;
+  }
+}
+
 // The paths on the first of those meshes and on the needle fan below, from
 // every vertex to every vertex.  The walk back from term to term reached
 // points where the windows that led there had no parent, and went on by

@@ -36,6 +36,24 @@ struct Distance_margin
   }
 };
 
+// A comparison (a model of the traits' Path_length_comparison) that also
+// takes differences below `slack` for ties.  Lengths computed in the frame of
+// an edge are known to ulps of the edge's length, not of their own: near a
+// source far closer to the edge than the edge is long, a relative margin
+// alone lets rounding decide.
+template <class Comparison, class FT>
+struct Comparison_with_absolute_tie
+{
+  const Comparison& comparison;
+  FT slack;
+  bool shorter(const FT& a, const FT& b) const { return comparison.shorter(a + slack, b); }
+  FT tie_width(const FT& b) const { return comparison.tie_width(b) + slack; }
+  bool shorter_via(const FT& a, const FT& squared, const FT& b) const
+  {
+    return comparison.shorter_via(a + slack, squared, b);
+  }
+};
+
 } // namespace internal
 } // namespace Surface_mesh_vtp_geodesics_3
 } // namespace CGAL

@@ -589,6 +589,7 @@ private:
   // output, A for the right one): exact there in a frame measured from it.
   void begin_output(Index h, const typename Mesh::Frame& fr, bool left, Index target)
   {
+    m_pair_tie = m_rounding * m_mesh.length[target];
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const FT L = m_mesh.length[h];
     const Index va = m_mesh.origin[h], vb = m_mesh.origin[hn], vc = m_mesh.origin[hp];
@@ -819,13 +820,16 @@ private:
 
   // The pairwise check of Rules 2 and 3, or, for two windows that overlap,
   // MMP's trimming in its place (VTP-Trimming).
+  // Differences below 8 ulps of the length of the edge the windows lie on
+  // are ties (see Comparison_with_absolute_tie).
   Pair_outcome check_pair(Window& a, Window& b)
   {
-    const Pair_outcome c = check_window_pair(a, b, m_margin);
+    const Comparison_with_absolute_tie<typename Traits::Path_length_comparison, FT> margin{m_margin, m_pair_tie};
+    const Pair_outcome c = check_window_pair(a, b, margin);
     if(!Rules::pairwise_trimming || c != Pair_outcome::keep_both || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
       return c;
     const FT a0 = a.b0, a1 = a.b1, b0 = b.b0, b1 = b.b1;
-    const Pair_outcome o = trim_window_pair(a, b, m_margin);
+    const Pair_outcome o = trim_window_pair(a, b, margin);
     if(o != Pair_outcome::keep_both || a.b0 != a0 || a.b1 != a1 || b.b0 != b0 || b.b1 != b1) ++m_stats->pruned_edge_trimming;
     return o;
   }
@@ -860,6 +864,7 @@ private:
 
   void deliver(Index target, Side side)
   {
+    m_pair_tie = m_rounding * m_mesh.length[target];
     if(m_output.empty()) return;
     Window_list incoming;
     for(const Window& w : m_output) {
@@ -979,6 +984,7 @@ private:
   const FT m_relative_length_tolerance;
   const FT m_relative_proximity_tolerance;
   const FT m_rounding;   // 8 ulps of FT, relative
+  FT m_pair_tie = FT(0); // absolute, for the pairs checked now: m_rounding times their edge's length
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
 
   // The request and result of the propagation under way.
