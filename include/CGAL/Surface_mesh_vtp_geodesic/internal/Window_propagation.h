@@ -819,9 +819,9 @@ private:
   }
 
   // The pairwise check of Rules 2 and 3, or, for two windows that overlap,
-  // MMP's trimming in its place (VTP-Trimming).
-  // Differences below 8 ulps of the length of the edge the windows lie on
-  // are ties (see Comparison_with_absolute_tie).
+  // MMP's trimming in its place (VTP-Trimming); differences below 8 ulps of
+  // the length of the edge the windows lie on are ties (see
+  // Comparison_with_absolute_tie).
   Pair_outcome check_pair(Window& a, Window& b)
   {
     const Comparison_with_absolute_tie<typename Traits::Path_length_comparison, FT> margin{m_margin, m_pair_tie};
