@@ -311,6 +311,22 @@ TEST(Zero_area_faces, mixed_degenerate_squares)
   }
 }
 
+// A flat (or rigidly moved flat) convex mesh of the test inputs: every vertex
+// distance from every vertex is the straight line, to 1e-12 of the diagonal.
+void expect_straight_line_from_every_vertex(const char* name)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok) << name;
+  const double tol = 1e-12 * bbox_diagonal(m);
+  for(vertex_descriptor v : vertices(m)) {
+    Geodesic g(m);
+    g.add_source(v);
+    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    for(vertex_descriptor w : vertices(m))
+      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << name << ", from vertex " << v << " to " << w;
+  }
+}
+
 // Found by a sweep of random flat unit squares with T-junctions closed by
 // slivers and needles, flaps and zero-length edges (3 of about 900 wrong; one
 // of them tilted out of its plane): sources inside an edge of the faces beyond
@@ -353,17 +369,7 @@ TEST(Zero_area_faces, sources_inside_edges_of_the_faces_beyond_slivers)
 // every vertex is the straight line.
 TEST(Zero_area_faces, rule_1_leaves_the_fan_of_a_source_an_ulp_from_an_edge_found_by_fuzzing)
 {
-  Mesh m;
-  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_slivers_tilted_fuzzed.off", m),
-            Load_status::ok);
-  const double tol = 1e-12 * bbox_diagonal(m);
-  for(vertex_descriptor v : vertices(m)) {
-    Geodesic g(m);
-    g.add_source(v);
-    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
-    for(vertex_descriptor w : vertices(m))
-      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << "from vertex " << v << " to " << w;
-  }
+  expect_straight_line_from_every_vertex("flat_square_with_slivers_tilted_fuzzed.off");
 }
 
 // Found by fuzz_flat_slivers, with the Rule 1 case fixed: a flat square whose
@@ -377,17 +383,7 @@ TEST(Zero_area_faces, rule_1_leaves_the_fan_of_a_source_an_ulp_from_an_edge_foun
 // differences below 8 ulps of the edge's length for ties.
 TEST(Zero_area_faces, pairwise_checks_between_copies_of_a_source_found_by_fuzzing)
 {
-  Mesh m;
-  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_a_source_beside_a_copy_fuzzed.off", m),
-            Load_status::ok);
-  const double tol = 1e-12 * bbox_diagonal(m);
-  for(vertex_descriptor v : vertices(m)) {
-    Geodesic g(m);
-    g.add_source(v);
-    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
-    for(vertex_descriptor w : vertices(m))
-      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << "from vertex " << v << " to " << w;
-  }
+  expect_straight_line_from_every_vertex("flat_square_with_a_source_beside_a_copy_fuzzed.off");
 }
 
 // The paths on the first of those meshes and on the needle fan below, from
@@ -450,17 +446,7 @@ TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
 // narrower than the saddle tolerance are now pseudo-sources.
 TEST(Zero_area_faces, a_vertex_only_in_needles_along_a_line_is_reached)
 {
-  Mesh m;
-  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_a_needle_fan_35.off", m),
-            Load_status::ok);
-  const double tol = 1e-12 * bbox_diagonal(m);
-  for(vertex_descriptor v : vertices(m)) {
-    Geodesic g(m);
-    g.add_source(v);
-    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
-    for(vertex_descriptor w : vertices(m))
-      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << "from vertex " << v << " to " << w;
-  }
+  expect_straight_line_from_every_vertex("flat_square_with_a_needle_fan_35.off");
 }
 
 // Every rule set handles them alike (they share the emission, not the pruning).
