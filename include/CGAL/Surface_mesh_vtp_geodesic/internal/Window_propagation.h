@@ -65,6 +65,8 @@ class Window_propagation
   typedef typename Traits::Wavefront_management Management;
   typedef internal::Window<FT> Window;
   typedef Compact_triangle_mesh<FT> Mesh;
+  // The traits' comparison, ties below 8 ulps of the length of the edge whose frame the lengths are in.
+  typedef Comparison_with_absolute_tie<typename Traits::Path_length_comparison, FT> Margin_in_frame;
   // The edge-resident windows are freed by their edge, not by a merge.
   static_assert(!(Rules::edge_trimming && Rules::rules_2_3), "edge trimming replaces Rules 2 and 3");
 
@@ -472,7 +474,7 @@ private:
     }
     if(best_lineage != null_index)
       update_distance(vc, best, m_state.lineages.source(best_lineage), m_state.lineages.error(best_lineage));
-    const FT frame_rounding = m_rounding * L;
+    const Margin_in_frame rule_1_margin{m_margin, m_rounding * L};
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
     if(Rules::one_angle_one_split)
@@ -500,15 +502,11 @@ private:
         const FT& t = a.t;
         // The rays of w may not cross the segment from S to C: Rule 1 with
         // the list's separating point, or the occupant's path (one angle one
-        // split).  Windows tied with the best one at C are not cut (see the
-        // margin), nor those within the rounding of the frame, 8 ulps of the
-        // edge's length: distances to C far shorter than the edge (from a
-        // source next to it) are known to that, not to ulps of their own,
-        // and a cut at an S an ulp from t takes a wide fan of directions
-        // from a source an ulp from the edge's line.
-        const bool cut = Rules::one_angle_one_split
-                           ? m_barrier[k].first
-                           : Rules::rule_1 && m_margin.shorter(best + frame_rounding, a.distance);
+        // split).  Windows tied with the best one at C are not cut: a cut at
+        // an S an ulp from t takes a wide fan of directions from a source an
+        // ulp from the edge's line.
+        const bool cut = Rules::one_angle_one_split ? m_barrier[k].first
+                                                    : Rules::rule_1 && rule_1_margin.shorter(best, a.distance);
         const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
         std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
         ++k;
@@ -824,7 +822,7 @@ private:
   // Comparison_with_absolute_tie).
   Pair_outcome check_pair(Window& a, Window& b)
   {
-    const Comparison_with_absolute_tie<typename Traits::Path_length_comparison, FT> margin{m_margin, m_pair_tie};
+    const Margin_in_frame margin{m_margin, m_pair_tie};
     const Pair_outcome c = check_window_pair(a, b, margin);
     if(!Rules::pairwise_trimming || c != Pair_outcome::keep_both || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
       return c;
