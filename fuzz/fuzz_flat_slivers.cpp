@@ -267,14 +267,17 @@ void dump(const Flat_mesh& m)
   dump_off(m, false);
 }
 
-bool refused(const std::exception& e, const Flat_mesh& m)
+// A documented refusal skips the input; anything else is a finding.
+void take_refusal(const std::exception& e, const Flat_mesh& m)
 {
   const char* what = e.what();
   const bool documented = (dynamic_cast<const std::invalid_argument*>(&e) && std::strstr(what, "whose square the number type holds")) ||
                           (dynamic_cast<const std::runtime_error*>(&e) && std::strstr(what, "shorter than the straight line"));
-  static const bool print = std::getenv("SMVG_FUZZ_REFUSALS") != nullptr;
-  if(print && documented) std::fprintf(stderr, "fuzz_flat_slivers: refused (%zu vertices): %s\n", m.points.size(), what);
-  if(documented) return true;
+  if(documented) {
+    static const bool print = std::getenv("SMVG_FUZZ_REFUSALS") != nullptr;
+    if(print) std::fprintf(stderr, "fuzz_flat_slivers: refused (%zu vertices): %s\n", m.points.size(), what);
+    return;
+  }
   std::fprintf(stderr, "fuzz_flat_slivers: undocumented exception: %s\n", what);
   dump(m);
   std::abort();
@@ -324,7 +327,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
   } catch(const std::exception& e) {
-    refused(e, fm);
+    take_refusal(e, fm);
   }
   return 0;
 }
