@@ -386,6 +386,20 @@ TEST(Zero_area_faces, pairwise_checks_between_copies_of_a_source_found_by_fuzzin
   expect_straight_line_from_every_vertex("flat_square_with_a_source_beside_a_copy_fuzzed.off");
 }
 
+// Found by fuzz_flat_slivers, with both fixes above: a tilted square whose
+// source (vertex 12) lies 5.6e-17 from vertex 4, each in the middle of the
+// segment 1-7, joined only through the zero-area faces (12, 1, 7) and
+// (4, 7, 1); vertex 11 came out 0.70822 (via the corner 2) for the straight
+// line, 0.70605, with every rule set (MPFR right).  The window the source
+// sends across them onto edge 7-4 has its source an ulp from 4: the rays
+// that pass 4 on the far side, into the faces round 4, were a fan through an
+// interval rounding left empty.  A vertex within rounding of a window's
+// source now carries the source's rays on, as a pseudo-source.
+TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_fuzzing)
+{
+  expect_straight_line_from_every_vertex("tilted_square_with_a_source_beside_a_copy_fuzzed.off");
+}
+
 // The paths on the first of those meshes and on the needle fan below, from
 // every vertex to every vertex.  The walk back from term to term reached
 // points where the windows that led there had no parent, and went on by

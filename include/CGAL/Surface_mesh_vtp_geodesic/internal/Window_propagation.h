@@ -668,6 +668,22 @@ private:
     w.exact0 = w.exact1 = false;
   }
 
+  // A source within rounding of an end of the output edge (a vertex an ulp
+  // from a source, as beside zero-area faces) has its rays split between the
+  // faces round that vertex by rounding: the direction through a point next
+  // to it turns by a wide angle over an ulp, and a fan left out there, past
+  // a vertex of flat angle sum, is lost for good.  The vertex carries them
+  // on as a pseudo-source (paths longer by at most twice its distance to the
+  // source; the window's own paths go on as well).
+  void let_an_end_beside_the_source_emit(const Window& n)
+  {
+    const Output_frame& o = m_frame;
+    const FT near = m_relative_proximity_tolerance * o.length;
+    if(-n.py > near) return;
+    if(CGAL::abs(n.px - o.start_x) <= near) emit_also_from(o.start_vertex);
+    if(CGAL::abs(n.px - o.end_x) <= near) emit_also_from(o.end_vertex);
+  }
+
   // Propagates the rays of w entering at [x0, x1] onto the output edge, then
   // checks the new window with vertices and against the list (Rule 2).
   void emit_part(const Window& w, const FT& x0, const FT& x1, bool ends_at_apex, bool along_line = false)
@@ -737,7 +753,10 @@ private:
     // (Most sources are far from the edge: one comparison with a bound of the
     // tolerance settles them, as b0 and b1, and so px where it matters, are
     // within the edge's length of its origin.)
-    if(!(-n.py > o.far_from_the_edge)) mind_a_source_on_the_edge(n, m_relative_proximity_tolerance, o.rounding_length);
+    if(!(-n.py > o.far_from_the_edge)) {
+      let_an_end_beside_the_source_emit(n);
+      mind_a_source_on_the_edge(n, m_relative_proximity_tolerance, o.rounding_length);
+    }
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
     if(Rules::checking_with_vertices &&
