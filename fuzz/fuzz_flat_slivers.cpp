@@ -28,7 +28,8 @@
 //   - a flap's new point lies on its border edge, which lies on a side of
 //     the square (x or y exactly 0 or 1, kept exactly by interpolation).
 // Every vertex's distance from a source vertex (every vertex, on a bit, for
-// up to 40 vertices) must be the straight line to 1e-12 of the bounding
+// up to 40 vertices; with the default rules or, on a byte left over, those
+// of Chen and Han, MMP or VTP-Trimming) must be the straight line to 1e-12 of the bounding
 // box's diagonal, about 1.4e-12: the documented limit of double, a few ulps
 // of an edge's length across needles (README, "the limit of double"), is
 // well inside.  The library may refuse a mesh only as documented: an edge
@@ -283,6 +284,29 @@ void take_refusal(const std::exception& e, const Flat_mesh& m)
   std::abort();
 }
 
+// Every vertex's distance from the source (from each source) is the straight line.
+template <class Rules>
+void expect_straight_lines(const Mesh& m, const Flat_mesh& fm, std::size_t first_source, bool every_source, double tolerance)
+{
+  const std::size_t n = fm.placed.size();
+  CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> > geodesic(m);
+  for(std::size_t s = every_source ? 0 : first_source; s < (every_source ? n : first_source + 1); ++s) {
+    geodesic.clear_sources();
+    geodesic.add_source(vertex_descriptor(Mesh::size_type(s)));
+    geodesic.propagate(smvg::parameters::record_windows(false));
+    for(std::size_t v = 0; v < n; ++v) {
+      const double d = geodesic.distance(vertex_descriptor(Mesh::size_type(v)));
+      const double e = std::sqrt(CGAL::squared_distance(fm.placed[s], fm.placed[v]));
+      if(!(std::abs(d - e) <= tolerance)) {   // NaN and +infinity fail too
+        dump(fm);
+        std::fprintf(stderr, "source: vertex %zu, rules: %s\nfuzz_flat_slivers: vertex %zu at %.17g, the straight line %.17g "
+                             "(relative error %.3g, tolerance %.3g)\n", s, Rules::name(), v, d, e, std::abs(d - e) / e, tolerance);
+        std::abort();
+      }
+    }
+  }
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -309,22 +333,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const double tolerance = 1e-12 * diagonal;
 
+  // The default rules, or (on a byte left over) one of the rule sets whose
+  // pruning differs most: Chen and Han's one angle one split, MMP's edge
+  // trimming, VTP with trimming in its pairwise checks.
+  const int rules = in.remaining_bytes() > 0 ? in.ConsumeIntegralInRange<int>(0, 7) : 0;
   try {
-    CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(m);
-    for(std::size_t s = every_source ? 0 : first_source; s < (every_source ? n : first_source + 1); ++s) {
-      geodesic.clear_sources();
-      geodesic.add_source(vertex_descriptor(Mesh::size_type(s)));
-      geodesic.propagate(smvg::parameters::record_windows(false));
-      for(std::size_t v = 0; v < n; ++v) {
-        const double d = geodesic.distance(vertex_descriptor(Mesh::size_type(v)));
-        const double e = std::sqrt(CGAL::squared_distance(fm.placed[s], fm.placed[v]));
-        if(!(std::abs(d - e) <= tolerance)) {   // NaN and +infinity fail too
-          dump(fm);
-          std::fprintf(stderr, "source: vertex %zu\nfuzz_flat_slivers: vertex %zu at %.17g, the straight line %.17g "
-                               "(relative error %.3g, tolerance %.3g)\n", s, v, d, e, std::abs(d - e) / e, tolerance);
-          std::abort();
-        }
-      }
+    switch(rules) {
+      case 1: expect_straight_lines<smvg::Chen_han_pruning>(m, fm, first_source, every_source, tolerance); break;
+      case 2: expect_straight_lines<smvg::Mmp_trimming>(m, fm, first_source, every_source, tolerance); break;
+      case 3: expect_straight_lines<smvg::Vtp_trimming>(m, fm, first_source, every_source, tolerance); break;
+      default: expect_straight_lines<smvg::Vtp_pruning>(m, fm, first_source, every_source, tolerance); break;
     }
   } catch(const std::exception& e) {
     take_refusal(e, fm);

@@ -313,17 +313,19 @@ TEST(Zero_area_faces, mixed_degenerate_squares)
 
 // A flat (or rigidly moved flat) convex mesh of the test inputs: every vertex
 // distance from every vertex is the straight line, to 1e-12 of the diagonal.
+template <class Rules = CGAL::Surface_mesh_vtp_geodesics_3::Vtp_pruning>
 void expect_straight_line_from_every_vertex(const char* name)
 {
   Mesh m;
   ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok) << name;
   const double tol = 1e-12 * bbox_diagonal(m);
   for(vertex_descriptor v : vertices(m)) {
-    Geodesic g(m);
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> > g(m);
     g.add_source(v);
     g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
     for(vertex_descriptor w : vertices(m))
-      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol) << name << ", from vertex " << v << " to " << w;
+      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol)
+          << name << ", " << Rules::name() << ", from vertex " << v << " to " << w;
   }
 }
 
@@ -398,6 +400,22 @@ TEST(Zero_area_faces, pairwise_checks_between_copies_of_a_source_found_by_fuzzin
 TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_fuzzing)
 {
   expect_straight_line_from_every_vertex("tilted_square_with_a_source_beside_a_copy_fuzzed.off");
+}
+
+// The three fuzzed squares with the rule sets whose pruning differs most
+// (fuzz_flat_slivers tries them too).  Chen and Han's one angle one split
+// cut the first square's fan as Rule 1 had (vertex 10 from vertex 6,
+// 3.0e-11 too far): its barrier compared the lengths at C by the relative
+// margin alone, and now takes the same ties in the edge's frame.
+TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
+{
+  namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
+  for(const char* name : { "flat_square_with_slivers_tilted_fuzzed.off", "flat_square_with_a_source_beside_a_copy_fuzzed.off",
+                           "tilted_square_with_a_source_beside_a_copy_fuzzed.off" }) {
+    expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
+    expect_straight_line_from_every_vertex<R::Mmp_trimming>(name);
+    expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);
+  }
 }
 
 // The paths on the first of those meshes and on the needle fan below, from

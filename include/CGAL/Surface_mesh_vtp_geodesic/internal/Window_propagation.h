@@ -474,11 +474,12 @@ private:
     }
     if(best_lineage != null_index)
       update_distance(vc, best, m_state.lineages.source(best_lineage), m_state.lineages.error(best_lineage));
-    const Margin_in_frame rule_1_margin{m_margin, m_rounding * L};
+    // Lengths to C, computed in the frame of AB, tie below 8 ulps of its length.
+    const Margin_in_frame apex_margin{m_margin, m_rounding * L};
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
     if(Rules::one_angle_one_split)
-      for(const Apex_visibility<FT>& a : m_apex) m_barrier.push_back(m_state.occupants[h].barrier(a, m_margin));
+      for(const Apex_visibility<FT>& a : m_apex) m_barrier.push_back(m_state.occupants[h].barrier(a, apex_margin));
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
@@ -506,7 +507,7 @@ private:
         // an S an ulp from t takes a wide fan of directions from a source an
         // ulp from the edge's line.
         const bool cut = Rules::one_angle_one_split ? m_barrier[k].first
-                                                    : Rules::rule_1 && rule_1_margin.shorter(best, a.distance);
+                                                    : Rules::rule_1 && apex_margin.shorter(best, a.distance);
         const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
         std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
         ++k;
