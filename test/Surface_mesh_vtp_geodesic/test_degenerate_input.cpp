@@ -680,6 +680,48 @@ TEST(Zero_area_faces, closed_slivers_thinner_than_rounding)
   }
 }
 
+// A closed component of eight nearly collinear faces round points 7.7e-10
+// apart (in flat_square_with_slivers_37.off as CGAL's read_polygon_mesh
+// reads it: it drops the faces joining it to the square) and, not connected
+// to it, a 4 x 4 grid.  The windows that tie round the component stopped
+// only at the edges of the whole mesh, and grew about tenfold per row of
+// the grid: 46,590 here, 4.3 million with the square's other components, no
+// end in sight with a 10 x 10 grid.  A ray stops at the edges of its own
+// component now, so the grid changes nothing.
+TEST(Zero_area_faces, a_closed_sliver_component_beside_a_larger_mesh)
+{
+  Soup s;
+  for(const Point_3& p : {Point_3(0.51450348814172608, 0.70183083312950767, 0), Point_3(0.51706292722555924, 0.64921274485826042, 0),
+                          Point_3(0.51706292722555824, 0.64921274485828151, 0), Point_3(0.51706292722214564, 0.64921274492843895, 0),
+                          Point_3(0.52730068356089321, 0.43874039177325025, 0), Point_3(0.51365034178044655, 0.71937019588662521, 0)})
+    s.add_point(p);
+  s.triangles = {{{5, 0, 4}}, {{5, 2, 1}}, {{2, 4, 1}}, {{2, 3, 4}}, {{0, 1, 4}}, {{5, 1, 0}}, {{3, 5, 4}}, {{2, 5, 3}}};
+  Soup with_grid = s;
+  const std::size_t k = 4, first = with_grid.points.size();
+  for(std::size_t j = 0; j <= k; ++j)
+    for(std::size_t i = 0; i <= k; ++i) with_grid.add_point(Point_3(double(i) / k, double(j) / k, 5));
+  for(std::size_t j = 0; j < k; ++j)
+    for(std::size_t i = 0; i < k; ++i) {
+      const std::size_t a = first + j * (k + 1) + i, c = a + k + 1;
+      with_grid.triangles.push_back({{a, a + 1, c + 1}});
+      with_grid.triangles.push_back({{a, c + 1, c}});
+    }
+  std::size_t windows[2];
+  for(int grid = 0; grid < 2; ++grid) {
+    const Mesh m = (grid ? with_grid : s).mesh();
+    Geodesic g(m);
+    g.add_source(Soup::vd(4));
+    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    windows[grid] = g.statistics().windows_propagated;
+    for(std::size_t v = 0; v < s.points.size(); ++v)
+      EXPECT_NEAR(g.distance(Soup::vd(v)), euclid(s.points[v], s.points[4]), 1e-15) << "grid " << grid << ", vertex " << v;
+    for(std::size_t v = s.points.size(); v < (grid ? with_grid.points.size() : 0); ++v)
+      EXPECT_EQ(g.distance(Soup::vd(v)), std::numeric_limits<double>::infinity()) << "vertex " << v;
+  }
+  EXPECT_EQ(windows[1], windows[0]);
+  EXPECT_LT(windows[0], 1000u);
+}
+
 // Glued copies of a pinch vertex and distinct vertices at one point (a
 // zero-length edge of a zero-area face): the path walks from one to the
 // other and on, and never into the dead end beyond (it threw before).

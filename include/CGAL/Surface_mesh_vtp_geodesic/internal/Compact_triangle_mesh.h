@@ -117,6 +117,18 @@ struct Compact_triangle_mesh
   std::vector<Vertex_on_edge> vertices_on_edges;
   std::vector<Index> vertices_on_edges_by_vertex;   // positions in vertices_on_edges, by vertex
 
+  // The faces of an edge-connected component are consecutive (see
+  // renumber_for_locality()): component k starts at face component_begin[k]
+  // and has component_interior_edges[k] edges of two faces.  A ray crosses
+  // only those, each at most once on a shortest path.
+  std::vector<Index> component_begin;
+  std::vector<std::size_t> component_interior_edges;
+  std::size_t interior_edges_of_component_of(Index f) const
+  {
+    const auto next = std::upper_bound(component_begin.begin(), component_begin.end(), f);
+    return component_interior_edges[static_cast<std::size_t>(next - component_begin.begin()) - 1];
+  }
+
   template <class Function>
   void for_each_vertex_on_an_edge_of(Index f, Function fn) const
   {
@@ -227,7 +239,8 @@ struct Compact_triangle_mesh
   {
     return (origin.capacity() + opposite_halfedge.capacity() + corner_begin.capacity() + corners.capacity()) * sizeof(Index) +
            (length.capacity() + apex_x.capacity() + apex_y.capacity()) * sizeof(FT) + anchored_at_end.capacity() +
-           is_pseudo_source.capacity();
+           is_pseudo_source.capacity() + component_begin.capacity() * sizeof(Index) +
+           component_interior_edges.capacity() * sizeof(std::size_t);
   }
 
 private:
@@ -247,8 +260,10 @@ private:
     Huge_page_vector<Index>& order = numbering.input_face;
     order.reserve(nf);
     Huge_page_vector<Index> new_face(nf, null_index);
+    component_begin.clear();
     for(Index seed = 0; seed < nf; ++seed) {
       if(new_face[seed] != null_index) continue;
+      component_begin.push_back(static_cast<Index>(order.size()));
       new_face[seed] = static_cast<Index>(order.size());
       order.push_back(seed);
       for(std::size_t q = order.size() - 1; q < order.size(); ++q)
@@ -275,6 +290,13 @@ private:
     for(Index h = 0; h < static_cast<Index>(given.size()); ++h)
       given[new_halfedge(h)] = opposite_halfedge[h] == null_index ? null_index : new_halfedge(opposite_halfedge[h]);
     opposite_halfedge.swap(given);
+    component_interior_edges.assign(component_begin.size(), 0);
+    for(std::size_t k = 0; k < component_begin.size(); ++k) {
+      const Index end = k + 1 < component_begin.size() ? component_begin[k + 1] : nf;
+      for(Index h = 3 * component_begin[k]; h < 3 * end; ++h)
+        if(opposite_halfedge[h] != null_index) ++component_interior_edges[k];
+      component_interior_edges[k] /= 2;
+    }
     return numbering;
   }
 

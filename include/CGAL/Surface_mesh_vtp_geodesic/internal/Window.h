@@ -58,11 +58,11 @@ struct Window
   std::uint32_t exact0 : 1, exact1 : 1;
   std::uint32_t pivot_at_origin : 1;   // the end of the window's halfedge that `turns` goes round
   std::uint32_t turns : 8;             // edges crossed in a row round one vertex (0: none yet), saturating
-  std::uint32_t hops : 21;             // edges crossed since the pseudo-source, saturating
+  std::uint32_t hops_left : 21;        // edges it may still cross (max_hops: no limit), see Window_propagation::emit_part
   Index lineage;      // its source and error bound, see Lineage_table
   Index prev, next;   // intrusive doubly linked window list
 
-  Window() : exact0(0), exact1(0), pivot_at_origin(0), turns(0), hops(0) {}
+  Window() : exact0(0), exact1(0), pivot_at_origin(0), turns(0), hops_left(0) {}
 
   static const std::uint32_t max_turns = 255, max_hops = (1u << 21) - 1;
 

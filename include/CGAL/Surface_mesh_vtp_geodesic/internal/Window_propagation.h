@@ -114,7 +114,6 @@ public:
     if(m_record) m_record->reset(nh);
     else result.windows.reset(0);
     m_state.reset(nv, nh, Rules::one_angle_one_split, Rules::edge_trimming, m_approximation.active());
-    m_max_hops = max_hops(m_mesh);   // per run: the mesh is built after the engine
     for(Index t : request.stop_vertices)
       if(!m_state.is_target[t]) { m_state.is_target[t] = 1; ++m_state.targets_left; }
     const bool targeted = m_state.targets_left > 0;
@@ -177,14 +176,15 @@ public:
   }
 
 private:
-  // The edges a ray may cross: those of two faces (a shortest path crosses
-  // each at most once), or no limit where the counter saturates first.
-  static std::uint32_t max_hops(const Mesh& mesh)
+  // The edges a ray crossing `target` may cross after it: the others of two
+  // faces in its component (a shortest path crosses each at most once), or
+  // no limit (Window::max_hops) where the counter would saturate first.  Per
+  // component: a closed sliver component whose windows tie round it for
+  // ever stops at its own few edges, not at those of the whole mesh.
+  std::uint32_t hops_left_after(Index target) const
   {
-    std::size_t edges_of_two_faces = 0;
-    for(Index o : mesh.opposite_halfedge) edges_of_two_faces += o != null_index ? 1 : 0;
-    edges_of_two_faces /= 2;
-    return edges_of_two_faces < Window::max_hops ? std::uint32_t(edges_of_two_faces) : Window::max_hops + 1u;
+    const std::size_t edges = m_mesh.interior_edges_of_component_of(face_of(target));
+    return edges < Window::max_hops ? std::uint32_t(edges - 1) : Window::max_hops;
   }
 
   // ------------------------------------------------------------------
@@ -362,7 +362,7 @@ private:
       w.k0 = w.k1 = FT(0);                      // v, where the path b -> v -> a bends (see begin_output)
       w.exact0 = w.exact1 = true;
       mind_a_source_on_the_edge(w, m_relative_proximity_tolerance, m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : L);
-      w.hops = 1;   // about to cross its edge
+      w.hops_left = hops_left_after(target);   // about to cross its edge
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
       const FT db = (*m_distance)[b], da = (*m_distance)[a];
@@ -412,7 +412,7 @@ private:
       w.lineage = lineage;
       w.k0 = -infinity(); w.k1 = infinity();
       w.exact0 = w.exact1 = false;
-      w.hops = 1;
+      w.hops_left = hops_left_after(target);
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
       if(Rules::edge_trimming && !survives_trimming(w, target)) continue;
@@ -560,12 +560,12 @@ private:
     for(Index i = list.head; i != null_index;) {
       const Index j = m_state.arena[i].next;
       if(j == null_index) break;
-      const std::uint32_t hops = (std::min)(m_state.arena[i].hops, m_state.arena[j].hops);
+      const std::uint32_t hops_left = (std::max)(m_state.arena[i].hops_left, m_state.arena[j].hops_left);
       if(merging.merge(m_state.arena[i], m_state.arena[j], m_state.lineages)) {
         // The merged pencil's rays are new: what the old rays crossed does
-        // not bound them (see emit_part), only the fewer hops of the two.
+        // not bound them (see emit_part), only the larger hop budget of the two.
         m_state.arena[i].turns = 0;
-        m_state.arena[i].hops = hops;
+        m_state.arena[i].hops_left = hops_left;
         m_state.arena.unlink(list, j);
         m_state.arena.release(j);
         ++m_stats->merged_windows;
@@ -696,7 +696,7 @@ private:
     // A shortest path crosses an edge at most once (the segment of the edge
     // between two crossings is shorter), so rays that went once round the
     // vertex the input and output edges share, crossing each of its edges,
-    // or that crossed more edges than the mesh has, carry none.  Without
+    // or that crossed more edges than their component has, carry none.  Without
     // this, windows go round the apex of a needle cone about pi / (angle
     // sum) times, and for ever round a closed sliver thinner than rounding
     // (every turn ties).
@@ -704,15 +704,14 @@ private:
     // just stored defeats store forwarding.)
     const bool round_the_same_vertex = w.turns != 0 && w.pivot_at_origin == (o.left ? 1u : 0u);
     const std::uint32_t turns = !round_the_same_vertex ? 2u : w.turns == Window::max_turns ? w.turns : w.turns + 1u;
-    const std::uint32_t hops = w.hops == Window::max_hops ? w.hops : w.hops + 1u;
     const Index pivot = o.left ? o.start_vertex : o.end_vertex;
-    if(turns > std::uint32_t(m_mesh.corner_begin[pivot + 1] - m_mesh.corner_begin[pivot]) || hops > m_max_hops) {
+    if(turns > std::uint32_t(m_mesh.corner_begin[pivot + 1] - m_mesh.corner_begin[pivot]) || w.hops_left == 0) {
       ++m_stats->pruned_repeated_crossing;
       return;
     }
     n.turns = turns;
     n.pivot_at_origin = o.left;   // the left output edge starts at the input's origin, the right one ends at its end
-    n.hops = hops;
+    n.hops_left = w.hops_left == Window::max_hops ? w.hops_left : w.hops_left - 1u;
     n.exact0 = n.exact1 = true;
     to_output(w.px, w.py, n.px, n.py);
     n.sigma = w.sigma;
@@ -1014,7 +1013,6 @@ private:
   const Goal_bound<FT>* m_goal = nullptr;
   Statistics* m_stats = nullptr;
   Recorded_windows<FT>* m_record = nullptr;
-  std::uint32_t m_max_hops = 0;
 
   Propagation_state<FT> m_state;
 
