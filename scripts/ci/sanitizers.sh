@@ -5,8 +5,9 @@
 # Surface_mesh_shortest_path, the tests' oracle, asserts on inputs it answers).
 #
 # The slowest SMSP comparisons (refined_elephant.off, the Smsp_defects cases,
-# the Gmpfr runs: 55 % of the test time under the sanitizers, and numerics
-# the Release job checks already) are left out unless SMVG_SANITIZE_ALL=1.
+# the Gmpfr runs of test_high_precision, not even built: 55 % of the test
+# time under the sanitizers, and numerics the Release job checks already)
+# are left out unless SMVG_SANITIZE_ALL=1.
 # Measured on 2 shared cores: cold build 20 min (warm ccache: 11 s), tests
 # 3.6 min (all of them: 9.2 min).
 set -euo pipefail
@@ -19,6 +20,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE
   >/dev/null
 # The programs and tests of the unit label only (not the extended sweep, the benchmark or the examples).
 cmake --build build-asan -j2 --target smvg_sanitized_programs
+if [ "${SMVG_SANITIZE_ALL:-0}" = 1 ]; then cmake --build build-asan -j2 --target test_high_precision; fi
 cd build-asan
 # Also left out: the examples (not built here) and the compile-failure checks (no code runs).
 exclude=(-E "refined_elephant|Smsp_defects|High_precision|Approximation.*(bunny00|blade)|^example_|_is_refused$")

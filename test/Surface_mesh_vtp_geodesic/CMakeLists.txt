@@ -29,6 +29,7 @@ smvg_add_gtest(test_surface_queries unit)
 smvg_add_gtest(test_rule_sets unit)
 smvg_add_gtest(test_pruning_cases unit)
 smvg_add_gtest(test_kernels unit)
+smvg_add_gtest(test_high_precision unit)
 smvg_add_gtest(test_degenerate_input unit)
 smvg_add_gtest(test_input_handling unit)
 smvg_add_gtest(test_batch unit)
@@ -115,6 +116,8 @@ endif()
 # The programs of the unit label that scripts/ci/sanitizers.sh builds and
 # runs, as one target: the top-level Makefile builds several --target
 # arguments one after the other, the dependencies of one target in parallel.
+# Not test_high_precision: numerics the Release job checks, and under the
+# sanitizers the slowest unit to compile.
 add_custom_target(smvg_sanitized_programs)
 add_dependencies(smvg_sanitized_programs test_against_smsp test_analytic_metamorphic test_surface_queries test_rule_sets
   test_pruning_cases test_kernels test_input_handling test_degenerate_input test_graph_models test_batch test_approximation test_point_to_point)
