@@ -402,16 +402,18 @@ TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_
   expect_straight_line_from_every_vertex("tilted_square_with_a_source_beside_a_copy_fuzzed.off");
 }
 
-// The three fuzzed squares with the rule sets whose pruning differs most
+// The fuzzed squares with the rule sets whose pruning differs most
 // (fuzz_flat_slivers tries them too).  Chen and Han's one angle one split
 // cut the first square's fan as Rule 1 had (vertex 10 from vertex 6,
 // 3.0e-11 too far): its barrier compared the lengths at C by the relative
-// margin alone, and now takes the same ties in the edge's frame.
+// margin alone.  So did MMP's edge trimming: on the last square (found with
+// the mmp rules) vertex 28 from vertex 34 came out 1e-9 relative too far.
+// Both now take ties in the edge's frame, as the pairwise checks do.
 TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
 {
   namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
   for(const char* name : { "flat_square_with_slivers_tilted_fuzzed.off", "flat_square_with_a_source_beside_a_copy_fuzzed.off",
-                           "tilted_square_with_a_source_beside_a_copy_fuzzed.off" }) {
+                           "tilted_square_with_a_source_beside_a_copy_fuzzed.off", "tilted_square_trimmed_by_mmp_fuzzed.off" }) {
     expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
     expect_straight_line_from_every_vertex<R::Mmp_trimming>(name);
     expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);

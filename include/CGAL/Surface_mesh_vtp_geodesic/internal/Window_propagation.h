@@ -793,15 +793,17 @@ private:
 
   // MMP's window trimming: the new window `n` (in the frame of target),
   // the windows its edge holds and those of the list being built for target
-  // (not yet in the edge's list) are trimmed against each other.
+  // (not yet in the edge's list) are trimmed against each other, with ties
+  // below 8 ulps of the edge's length as in the pairwise checks.
   bool survives_trimming(Window& n, Index target)
   {
     std::size_t& trimmed = m_stats->pruned_edge_trimming;
-    if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, m_margin, trimmed))
+    const Margin_in_frame margin{m_margin, m_rounding * m_mesh.length[target]};
+    if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, margin, trimmed))
       return false;
     for(std::size_t k = 0; k < m_output.size();) {
       const FT b0 = m_output[k].b0, b1 = m_output[k].b1, n0 = n.b0, n1 = n.b1;
-      const Pair_outcome o = trim_window_pair(m_output[k], n, m_margin);
+      const Pair_outcome o = trim_window_pair(m_output[k], n, margin);
       if(o == Pair_outcome::second_removed) { ++trimmed; return false; }
       if(n.b0 != n0 || n.b1 != n1) ++trimmed;
       if(o == Pair_outcome::first_removed) { ++trimmed; m_output.erase(m_output.begin() + k); continue; }
