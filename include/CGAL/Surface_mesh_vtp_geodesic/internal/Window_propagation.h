@@ -366,8 +366,9 @@ private:
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
       const FT db = (*m_distance)[b], da = (*m_distance)[a];
+      const Margin_in_frame margin{m_margin, m_rounding * L};
       if(Rules::checking_with_vertices &&
-         (m_margin.shorter(db + L, w.distance_at_b1()) || m_margin.shorter(da + L, w.distance_at_b0()))) {
+         (margin.shorter(db + L, w.distance_at_b1()) || margin.shorter(da + L, w.distance_at_b0()))) {
         ++m_stats->pruned_vertex_check;
         continue;
       }
@@ -588,7 +589,7 @@ private:
   // output, A for the right one): exact there in a frame measured from it.
   void begin_output(Index h, const typename Mesh::Frame& fr, bool left, Index target)
   {
-    m_pair_tie = m_rounding * m_mesh.length[target];
+    m_frame_tie = m_rounding * m_mesh.length[target];
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const FT L = m_mesh.length[h];
     const Index va = m_mesh.origin[h], vb = m_mesh.origin[hn], vc = m_mesh.origin[hp];
@@ -760,7 +761,8 @@ private:
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
     if(Rules::checking_with_vertices &&
-       is_dominated_by_vertices(n, o.start_x, o.end_x, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left, m_margin)) {
+       is_dominated_by_vertices(n, o.start_x, o.end_x, o.d_start, o.d_end, o.d_far, o.far_x, o.far_y, o.left,
+                                Margin_in_frame{m_margin, m_frame_tie})) {
       ++m_stats->pruned_vertex_check;
       return;
     }
@@ -843,7 +845,7 @@ private:
   // Comparison_with_absolute_tie).
   Pair_outcome check_pair(Window& a, Window& b)
   {
-    const Margin_in_frame margin{m_margin, m_pair_tie};
+    const Margin_in_frame margin{m_margin, m_frame_tie};
     const Pair_outcome c = check_window_pair(a, b, margin);
     if(!Rules::pairwise_trimming || c != Pair_outcome::keep_both || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
       return c;
@@ -883,7 +885,7 @@ private:
 
   void deliver(Index target, Side side)
   {
-    m_pair_tie = m_rounding * m_mesh.length[target];
+    m_frame_tie = m_rounding * m_mesh.length[target];
     if(m_output.empty()) return;
     Window_list incoming;
     for(const Window& w : m_output) {
@@ -1003,7 +1005,7 @@ private:
   const FT m_relative_length_tolerance;
   const FT m_relative_proximity_tolerance;
   const FT m_rounding;   // 8 ulps of FT, relative
-  FT m_pair_tie = FT(0); // absolute, for the pairs checked now: m_rounding times their edge's length
+  FT m_frame_tie = FT(0); // absolute, for the lengths compared now: m_rounding times the length of their edge
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
 
   // The request and result of the propagation under way.
