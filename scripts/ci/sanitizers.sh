@@ -8,13 +8,19 @@
 # the Gmpfr runs of test_high_precision, not even built: 55 % of the test
 # time under the sanitizers, and numerics the Release job checks already)
 # are left out unless SMVG_SANITIZE_ALL=1.
-# Measured on 2 shared cores: cold build 20 min (warm ccache: 11 s), tests
-# 3.6 min (all of them: 9.2 min).
+# Built with clang (SMVG_SANITIZE_CXX, default clang++-14, the fuzz targets'
+# compiler): it compiles these units about 35 % faster than g++ at -O1.
+# Measured on 2 cores: cold build 8.3 min (g++: 12.9), tests 3.7 min.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+cxx="${SMVG_SANITIZE_CXX:-clang++-14}"
+if ! command -v "$cxx" >/dev/null; then
+  echo "sanitizers.sh: $cxx not found (Debian: apt-get install clang-14 libclang-rt-14-dev)" >&2
+  exit 1
+fi
 # Line tables only (-g1): enough for the reports' stack traces, and much
 # quicker to compile than full debug information.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE \
+cmake -S . -B build-asan -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Debug -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE \
   -DCMAKE_CXX_FLAGS_DEBUG="-g1" -DSMVG_BUILD_PYTHON=OFF -DSMVG_BUILD_BENCHMARK=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -DCGAL_NDEBUG -O1" \
   >/dev/null

@@ -116,8 +116,8 @@ endif()
 # The programs of the unit label that scripts/ci/sanitizers.sh builds and
 # runs, as one target: the top-level Makefile builds several --target
 # arguments one after the other, the dependencies of one target in parallel.
-# Not test_high_precision: numerics the Release job checks, and under the
-# sanitizers the slowest unit to compile.
+# Not test_high_precision: numerics the Release job checks (the sanitizer
+# job ran none of its tests), a minute of compiling there.
 add_custom_target(smvg_sanitized_programs)
 add_dependencies(smvg_sanitized_programs test_against_smsp test_analytic_metamorphic test_surface_queries test_rule_sets
   test_pruning_cases test_kernels test_input_handling test_degenerate_input test_graph_models test_batch test_approximation test_point_to_point)
