@@ -366,7 +366,7 @@ private:
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
       const FT db = (*m_distance)[b], da = (*m_distance)[a];
-      const Margin_in_frame margin{m_margin, m_rounding * L};
+      const Margin_in_frame margin = margin_in_frame(L);
       if(Rules::checking_with_vertices &&
          (margin.shorter(db + L, w.distance_at_b1()) || margin.shorter(da + L, w.distance_at_b0()))) {
         ++m_stats->pruned_vertex_check;
@@ -424,6 +424,9 @@ private:
     }
   }
 
+  // The comparison of lengths computed in the frame of an edge `length` long.
+  Margin_in_frame margin_in_frame(const FT& length) const { return Margin_in_frame{m_margin, m_rounding * length}; }
+
   // ------------------------------------------------------------------
   // Window list propagation across one face (Rules 1 and 2)
 
@@ -476,7 +479,7 @@ private:
     if(best_lineage != null_index)
       update_distance(vc, best, m_state.lineages.source(best_lineage), m_state.lineages.error(best_lineage));
     // Lengths to C, computed in the frame of AB, tie below 8 ulps of its length.
-    const Margin_in_frame apex_margin{m_margin, m_rounding * L};
+    const Margin_in_frame apex_margin = margin_in_frame(L);
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
     if(Rules::one_angle_one_split)
@@ -800,7 +803,7 @@ private:
   bool survives_trimming(Window& n, Index target)
   {
     std::size_t& trimmed = m_stats->pruned_edge_trimming;
-    const Margin_in_frame margin{m_margin, m_rounding * m_mesh.length[target]};
+    const Margin_in_frame margin = margin_in_frame(m_mesh.length[target]);
     if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, margin, trimmed))
       return false;
     for(std::size_t k = 0; k < m_output.size();) {
