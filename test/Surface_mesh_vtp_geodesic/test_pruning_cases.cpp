@@ -86,23 +86,45 @@ TEST(Huge_page_memory, vectors_keep_their_values_across_the_threshold_and_copies
 TEST(Huge_page_memory, recorded_windows_span_blocks)
 {
   Recorded_windows<double> recorded;
-  recorded.reset(4);
-  const int n = 300000;   // three blocks
+  recorded.reset(4, 2);
+  const int n = 400000;   // three blocks, in lists of 3 and 4 windows on the halfedges in turn
   for(int i = 0; i < n; ++i) {
+    if(i % 7 == 0 || i % 7 == 3) recorded.begin_list((i / 7 + (i % 7 < 3 ? 0 : 1)) % 4);
     const W w = window(0.25 * i, 0.25 * i + 0.125, 0.5, -1.0, 0.0, 0.0, 1.0);
-    recorded.add(i % 4, w, i);
+    recorded.add(w, i);
   }
   EXPECT_EQ(recorded.size(), std::size_t(n));
   std::size_t seen = 0;
-  for(int h = 0; h < 4; ++h)
-    recorded.for_each(h, [&](const Recorded_window<double>& r) {
-      ASSERT_EQ(r.source % 4, h);
-      ASSERT_EQ(r.b0, 0.25 * r.source);
-      ASSERT_EQ(r.b1, 0.25 * r.source + 0.125);
+  for(int h = 0; h < 4; ++h) {
+    int last = n;
+    recorded.for_each(h, [&](const Recorded_window<double>& r, Index source) {
+      ASSERT_EQ((source / 7 + (source % 7 < 3 ? 0 : 1)) % 4, h);
+      ASSERT_LT(source, last);   // the newest first, as each was added
+      last = source;
+      ASSERT_EQ(r.b0, 0.25 * source);
+      ASSERT_EQ(r.b1, 0.25 * source + 0.125);
       ++seen;
     });
+  }
   EXPECT_EQ(seen, std::size_t(n));
-  EXPECT_GE(recorded.memory_bytes(), std::size_t(n) * sizeof(Recorded_window<double>));
+  EXPECT_GE(recorded.memory_bytes(), std::size_t(n) * (sizeof(Recorded_window<double>) + sizeof(Index)));
+}
+
+TEST(Huge_page_memory, recorded_windows_of_one_source_keep_no_sources)
+{
+  Recorded_windows<double> recorded;
+  recorded.reset(2, 1);
+  for(int i = 0; i < 10; ++i) {
+    recorded.begin_list(i % 2);
+    recorded.add(window(i, i + 0.5, 0.5, -1.0, 0.0, 0.0, 1.0), 0);
+  }
+  std::vector<double> order;
+  recorded.for_each(1, [&](const Recorded_window<double>& r, Index source) {
+    EXPECT_EQ(source, 0);
+    order.push_back(r.b0);
+  });
+  EXPECT_EQ(order, (std::vector<double>{9, 7, 5, 3, 1}));
+  EXPECT_EQ(sizeof(Recorded_window<double>), 5 * sizeof(double));
 }
 
 TEST(Lineage_table, exact_lineages_are_sources_and_approximate_ones_are_entries)

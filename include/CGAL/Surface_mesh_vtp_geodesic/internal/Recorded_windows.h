@@ -15,72 +15,126 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Huge_page_memory.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 
+#include <cstddef>
 #include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_vtp_geodesics_3 {
 namespace internal {
 
-// A window as it entered the face of its halfedge (frame of that halfedge).
-// The cached end distances and the keys matter only while propagating.
+// A window as it entered the face of its halfedge (frame of that halfedge):
+// five numbers, all a query needs (the cached end distances and the keys
+// matter only while propagating).
 template <class FT>
 struct Recorded_window
 {
   FT b0, b1, px, py, sigma;
-  Index source;
-  Index next;   // the next window recorded on the same halfedge
 };
 
-// One singly linked list per halfedge, in blocks of records: no sorting
-// after the propagation, no copying while it grows (fresh memory is what
+// An array that grows by blocks of `huge_pages` huge pages each
+// (Huge_page_memory.h: mapped as huge pages where the system has them),
+// never moving what it holds: no copying while it grows (fresh memory is what
 // costs, measured: a doubling vector took twice the time of blocks), and a
-// reset keeps the blocks for the next propagation.  The blocks are large
-// ones (Huge_page_memory.h: huge pages where the system has them).
+// clear keeps the blocks for the next use.  A block holds as many elements
+// as fit, so no page is left half used (blocks of 2^17 records of five
+// doubles, 5 MiB, took small pages, and 19 % more time).
+template <class T, std::size_t huge_pages>
+class Block_array
+{
+public:
+  void clear() { m_size = 0; }
+  std::size_t size() const { return m_size; }
+
+  T& push_back(const T& t)
+  {
+    if(m_size == m_blocks.size() * block_size) m_blocks.emplace_back(block_size);
+    return (*this)[m_size++] = t;
+  }
+
+  T& operator[](std::size_t i) { return m_blocks[i / block_size][i % block_size]; }
+  const T& operator[](std::size_t i) const { return m_blocks[i / block_size][i % block_size]; }
+
+  std::size_t memory_bytes() const
+  {
+    std::size_t bytes = m_blocks.capacity() * sizeof(Large_block<T>);
+    for(const Large_block<T>& b : m_blocks) bytes += b.memory_bytes();
+    return bytes;
+  }
+
+private:
+  static constexpr std::size_t block_size = huge_pages * huge_page_size / sizeof(T);
+
+  std::vector<Large_block<T> > m_blocks;
+  std::size_t m_size = 0;
+};
+
+/*
+  The records of a halfedge are runs of consecutive records, one per time
+  its window list crossed the face (about once: 1.9M records in 118K runs
+  on bunny00.off), chained from the newest.  A record is then its five
+  numbers, not a link to the next and its source as well (40 bytes, not
+  48), and the source is kept apart only when there are several.
+*/
 template <class FT>
 class Recorded_windows
 {
 public:
   typedef Recorded_window<FT> Record;
 
-  void reset(std::size_t number_of_halfedges)
+  void reset(std::size_t number_of_halfedges, std::size_t number_of_sources)
   {
-    m_size = 0;
+    m_records.clear();
+    m_sources.clear();
+    m_runs.clear();
     m_head.assign(number_of_halfedges, null_index);
+    m_several_sources = number_of_sources > 1;
+  }
+
+  // The windows of h's list, about to cross the face of h, are added next.
+  void begin_list(Index h)
+  {
+    m_open = &m_runs.push_back(Run{static_cast<Index>(m_records.size()), 0, m_head[h]});
+    m_head[h] = static_cast<Index>(m_runs.size() - 1);
   }
 
   // w, whose paths come from the source at position `source` of the request.
-  void add(Index h, const Window<FT>& w, Index source)
+  void add(const Window<FT>& w, Index source)
   {
-    if((m_size >> block_bits) == m_blocks.size()) m_blocks.emplace_back(block_size);
-    record(static_cast<Index>(m_size)) = Record{w.b0, w.b1, w.px, w.py, w.sigma, source, m_head[h]};
-    m_head[h] = static_cast<Index>(m_size++);
+    m_records.push_back(Record{w.b0, w.b1, w.px, w.py, w.sigma});
+    if(m_several_sources) m_sources.push_back(source);
+    ++m_open->size;
   }
 
-  std::size_t size() const { return m_size; }
+  std::size_t size() const { return m_records.size(); }
   std::size_t memory_bytes() const
   {
-    std::size_t bytes = m_head.capacity() * sizeof(Index);
-    for(const Large_block<Record>& b : m_blocks) bytes += b.memory_bytes();
-    return bytes;
+    return m_records.memory_bytes() + m_sources.memory_bytes() + m_runs.memory_bytes() +
+           m_head.capacity() * sizeof(Index);
   }
 
-  // Calls fn(record) for every window that entered the face of h through h.
+  // Calls fn(record, source) for every window that entered the face of h
+  // through h, the newest first.
   template <class Function>
   void for_each(Index h, Function fn) const
   {
-    for(Index r = m_head[h]; r != null_index; r = record(r).next) fn(record(r));
+    for(Index run = m_head[h]; run != null_index; run = m_runs[run].older)
+      for(Index r = m_runs[run].first + m_runs[run].size; r-- > m_runs[run].first;)
+        fn(m_records[r], m_several_sources ? m_sources[r] : Index(0));
   }
 
 private:
-  // 6 MiB, three huge pages, of records of doubles.
-  static constexpr std::size_t block_bits = 17, block_size = std::size_t(1) << block_bits;
+  struct Run
+  {
+    Index first, size;   // records first, ..., first + size - 1
+    Index older;         // the run recorded before on the same halfedge
+  };
 
-  Record& record(Index r) { return m_blocks[std::size_t(r) >> block_bits][std::size_t(r) & (block_size - 1)]; }
-  const Record& record(Index r) const { return m_blocks[std::size_t(r) >> block_bits][std::size_t(r) & (block_size - 1)]; }
-
-  std::vector<Large_block<Record> > m_blocks;
-  std::size_t m_size = 0;
-  std::vector<Index> m_head;
+  Block_array<Record, 3> m_records;
+  Block_array<Index, 1> m_sources;   // of each record, when there are several sources
+  Block_array<Run, 1> m_runs;
+  Run* m_open = nullptr;             // the run of the list being added (blocks do not move)
+  std::vector<Index> m_head;         // the newest run of each halfedge
+  bool m_several_sources = false;
 };
 
 } // namespace internal

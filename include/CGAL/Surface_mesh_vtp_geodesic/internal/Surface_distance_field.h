@@ -176,7 +176,7 @@ public:
       const bool through_vertex = at_vertex != null_index &&
         (flat || v == at_vertex || m_mesh.origin[next_halfedge(h)] == at_vertex || b[(i + 2) % 3] == FT(0));
       const FT at_the_vertex = FT(relative_vertex_snapping_tolerance()) * m_mesh.length[h];
-      m_result.windows.for_each(h, [&](const Recorded_window<FT>& r) {
+      m_result.windows.for_each(h, [&](const Recorded_window<FT>& r, Index source) {
         FT c;
         const FT d = through_window(r, x[i], y[i], c);
         if(through_vertex && !(CGAL::abs(c - x[i]) > at_the_vertex)) return;
@@ -185,7 +185,7 @@ public:
         // point): a zero step, as to that copy.
         const FT dx = c - x[i];
         Witness w;
-        w.kind = Witness::Kind::window; w.value = d; w.halfedge = h; w.crossing = c; w.source = r.source;
+        w.kind = Witness::Kind::window; w.value = d; w.halfedge = h; w.crossing = c; w.source = source;
         w.value_at_crossing = at_edge_point(r, c);
         w.zero_step = is_zero_step(CGAL::sqrt(dx * dx + y[i] * y[i]), d);
         visit(w);

@@ -111,8 +111,8 @@ public:
     result.error_bound.assign(nv, FT(0));
     result.exact_bound = m_maximum_distance;
     m_record = request.record_windows ? &result.windows : nullptr;
-    if(m_record) m_record->reset(nh);
-    else result.windows.reset(0);
+    if(m_record) m_record->reset(nh, request.sources.size());
+    else result.windows.reset(0, 0);
     m_state.reset(nv, nh, Rules::one_angle_one_split, Rules::edge_trimming, m_approximation.active());
     for(Index t : request.stop_vertices)
       if(!m_state.is_target[t]) { m_state.is_target[t] = 1; ++m_state.targets_left; }
@@ -438,9 +438,11 @@ private:
     const FT L = m_mesh.length[h], cx = fr.cx, cy = fr.cy;
     m_state.secondary = m_state.visit_epoch[face_of(h)] != m_state.epoch;
     if(Rules::edge_trimming) drop_removed_windows(list);
-    if(m_record)
+    if(m_record) {
+      m_record->begin_list(h);
       for(Index i = list.head; i != null_index; i = m_state.arena[i].next)
-        m_record->add(h, m_state.arena[i], m_state.lineages.source(m_state.arena[i].lineage));
+        m_record->add(m_state.arena[i], m_state.lineages.source(m_state.arena[i].lineage));
+    }
     // Merged after recording: paths are traced through the windows as they
     // were before the merge (Surazhsky et al. 2005, Section 4.3).
     if(m_approximation.active()) merge_adjacent_windows(list);
