@@ -408,12 +408,20 @@ TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_
 // 3.0e-11 too far): its barrier compared the lengths at C by the relative
 // margin alone.  So did MMP's edge trimming: on the last square (found with
 // the mmp rules) vertex 28 from vertex 34 came out 1e-9 relative too far.
-// Both now take ties in the edge's frame, as the pairwise checks do.
+// Both now take ties in the edge's frame, as the pairwise checks do.  On
+// the last square (found with the trimming rules, mmp failed too; MPFR
+// right) vertex 22 from vertex 13 came out 1.1e-10 too far: its only path
+// ran through the pseudo-source window of vertex 20, whose source lies 4e-11
+// from an edge of the slivers along the diagonal, in the tie band beside its
+// foot.  The trimming's quadratic lost the root at that end of the overlap to
+// rounding, and the whole overlap, band included, was cut.  A piece at an end
+// of the overlap is now cut only if the window loses at that end too.
 TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
 {
   namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
   for(const char* name : { "flat_square_with_slivers_tilted_fuzzed.off", "flat_square_with_a_source_beside_a_copy_fuzzed.off",
-                           "tilted_square_with_a_source_beside_a_copy_fuzzed.off", "tilted_square_trimmed_by_mmp_fuzzed.off" }) {
+                           "tilted_square_with_a_source_beside_a_copy_fuzzed.off", "tilted_square_trimmed_by_mmp_fuzzed.off",
+                           "tilted_square_with_a_tie_band_lost_by_trimming_fuzzed.off" }) {
     expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
     expect_straight_line_from_every_vertex<R::Mmp_trimming>(name);
     expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);

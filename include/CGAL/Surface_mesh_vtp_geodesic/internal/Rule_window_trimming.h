@@ -94,9 +94,16 @@ bool trim_where_longer(Window<FT>& v, const Window<FT>& u, const FT& l, const FT
   cuts[n + 1] = r;
   // Does v lose on piece i?  (Convexity puts v's distance on [l, r] below the
   // larger end, so `shift` is at least the tie width anywhere in between.)
+  // A piece is judged at its middle, and a piece ending at an end of the
+  // overlap at that end too: a root can be lost to rounding there, where v's
+  // source lies an ulp from the edge's line and the tie band beside its foot,
+  // an ulp wide, holds nearly all its directions (found by fuzz_flat_slivers:
+  // the band carried the only path to a vertex).
+  auto loses_at = [&](const FT& x) {
+    return u.sigma + distance_to_source(u, x) + shift < v.sigma + distance_to_source(v, x);
+  };
   auto loses = [&](int i) {
-    const FT m = (cuts[i] + cuts[i + 1]) / 2;
-    return u.sigma + distance_to_source(u, m) + shift < v.sigma + distance_to_source(v, m);
+    return loses_at((cuts[i] + cuts[i + 1]) / 2) && (i != 0 || loses_at(l)) && (i != n || loses_at(r));
   };
   int first = 0, last = n;   // the pieces v keeps
   if(at_start) while(first <= n && loses(first)) ++first;
