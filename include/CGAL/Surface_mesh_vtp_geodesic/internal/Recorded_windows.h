@@ -117,9 +117,11 @@ public:
   template <class Function>
   void for_each(Index h, Function fn) const
   {
-    for(Index run = m_head[h]; run != null_index; run = m_runs[run].older)
-      for(Index r = m_runs[run].first + m_runs[run].size; r-- > m_runs[run].first;)
+    for(Index run = m_head[h]; run != null_index; run = m_runs[run].older) {
+      const Run& records = m_runs[run];
+      for(Index r = records.first + records.size; r-- > records.first;)
         fn(m_records[r], m_several_sources ? m_sources[r] : Index(0));
+    }
   }
 
 private:
