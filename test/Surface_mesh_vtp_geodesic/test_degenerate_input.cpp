@@ -415,13 +415,20 @@ TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_
 // from an edge of the slivers along the diagonal, in the tie band beside its
 // foot.  The trimming's quadratic lost the root at that end of the overlap to
 // rounding, and the whole overlap, band included, was cut.  A piece at an end
-// of the overlap is now cut only if the window loses at that end too.
+// of the overlap is now cut only if the window loses at that end too.  The
+// next two (found by .ci/run's fuzz step, trimming rules; 7.9e-11 and
+// 1.6e-10 off) had the root placed by rounding on the window's own foot,
+// its source 4e-11 below the edge: every direction near the perpendicular
+// crosses within an ulp of the foot, and the cut took those beyond it.  A
+// cut beside a window's foot now stops the tie width short of it.
 TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
 {
   namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
   for(const char* name : { "flat_square_with_slivers_tilted_fuzzed.off", "flat_square_with_a_source_beside_a_copy_fuzzed.off",
                            "tilted_square_with_a_source_beside_a_copy_fuzzed.off", "tilted_square_trimmed_by_mmp_fuzzed.off",
-                           "tilted_square_with_a_tie_band_lost_by_trimming_fuzzed.off" }) {
+                           "tilted_square_with_a_tie_band_lost_by_trimming_fuzzed.off",
+                           "tilted_square_with_two_copies_of_a_pseudo_source_fuzzed.off",
+                           "tilted_square_cut_at_a_pseudo_source_foot_fuzzed.off" }) {
     expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
     expect_straight_line_from_every_vertex<R::Mmp_trimming>(name);
     expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);

@@ -109,8 +109,18 @@ bool trim_where_longer(Window<FT>& v, const Window<FT>& u, const FT& l, const FT
   if(at_start) while(first <= n && loses(first)) ++first;
   if(first > n && at_end) return true;
   if(at_end) while(last >= first && loses(last)) --last;
-  if(first > 0) { v.b0 = cuts[first]; v.d0 = distance_to_source(v, v.b0); v.exact0 = false; }
-  if(last < n) { v.b1 = cuts[last + 1]; v.d1 = distance_to_source(v, v.b1); v.exact1 = false; }
+  // A cut beside v's own foot stops the tie width short of it: with the
+  // source near the edge's line, the directions around the perpendicular
+  // all cross within an ulp of the foot, and a root placed on the foot by
+  // rounding would take those on its far side (found by fuzz_flat_slivers).
+  if(first > 0) {
+    const FT c = CGAL::abs(cuts[first] - v.px) <= shift ? (std::max)(v.b0, v.px - shift) : cuts[first];
+    if(c > v.b0) { v.b0 = c; v.d0 = distance_to_source(v, v.b0); v.exact0 = false; }
+  }
+  if(last < n) {
+    const FT c = CGAL::abs(cuts[last + 1] - v.px) <= shift ? (std::min)(v.b1, v.px + shift) : cuts[last + 1];
+    if(c < v.b1) { v.b1 = c; v.d1 = distance_to_source(v, v.b1); v.exact1 = false; }
+  }
   return false;
 }
 
