@@ -5,7 +5,12 @@
 # with the fixed seed SMVG_FUZZ_SEED (default 1) for a fixed number of inputs
 # (about a minute each on 2 cores; SMVG_FUZZ_SECONDS, default 120, caps the
 # time), so that CI explores the same inputs on every run: the long sessions
-# of fuzz/README.md are where new inputs are explored.  Fails on any crash, sanitizer
+# of fuzz/README.md are where new inputs are explored.  libFuzzer feeds the
+# operands of traced comparisons, heap pointers among them, back into its
+# mutations, so the targets run with address-space randomisation off
+# (setarch -R) and without rereading the corpus every second (-reload=0, whose
+# allocations depend on the time): with either left on, the same seed explored
+# different inputs from run to run.  Fails on any crash, sanitizer
 # report, leak, timeout (10 s per input) or out-of-memory (2 GB); the input
 # is kept in build-fuzz/artifacts/<target>/.
 set -euo pipefail
@@ -31,7 +36,7 @@ for target in fuzz_read_mesh fuzz_random_mesh fuzz_flat_slivers; do
   mkdir -p "build-fuzz/artifacts/$target"
   echo "fuzz.sh: $target, $runs inputs from seed $seed and $(ls "$corpus" | wc -l) in the corpus"
   log="build-fuzz/$target.log"
-  if ! "build-fuzz/$target" "$corpus" -seed="$seed" -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! setarch "$(uname -m)" -R "build-fuzz/$target" "$corpus" -seed="$seed" -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -reload=0 \
        -artifact_prefix="build-fuzz/artifacts/$target/" -print_final_stats=1 >"$log" 2>&1; then
     cat "$log"
     echo "fuzz.sh: $target failed; the input is in build-fuzz/artifacts/$target/" >&2
