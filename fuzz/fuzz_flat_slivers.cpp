@@ -32,10 +32,14 @@
 // of Chen and Han, MMP or VTP-Trimming) must be the straight line to 1e-12 of the bounding
 // box's diagonal, about 1.4e-12: the documented limit of double, a few ulps
 // of an edge's length across needles (README, "the limit of double"), is
-// well inside.  The library may refuse a mesh only as documented: an edge
-// too short to square (std::invalid_argument) or a distance below the
-// straight line (std::runtime_error, "more precision"); the input is then
-// skipped (SMVG_FUZZ_REFUSALS=1 prints each refusal).
+// well inside.  With the default rules, the shortest path from every vertex
+// to the first source is traced too: it must run from the vertex to the
+// source and be the straight line long, to that tolerance and the 1e-10 of
+// its length the library allows a path.  The library may refuse a mesh only
+// as documented: an edge too short to square (std::invalid_argument) or a
+// distance below the straight line (std::runtime_error, "more precision");
+// the input is then skipped; and a path only with "could not be traced
+// back", the vertex then skipped (SMVG_FUZZ_REFUSALS=1 prints each refusal).
 
 #include <CGAL/Surface_mesh_vtp_geodesic.h>
 
@@ -51,6 +55,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
 #include <vector>
 
@@ -268,12 +273,13 @@ void dump(const Flat_mesh& m)
   dump_off(m, false);
 }
 
-// A documented refusal skips the input; anything else is a finding.
+// A documented refusal skips the input (or the path); anything else is a finding.
 void take_refusal(const std::exception& e, const Flat_mesh& m)
 {
   const char* what = e.what();
   const bool documented = (dynamic_cast<const std::invalid_argument*>(&e) && std::strstr(what, "whose square the number type holds")) ||
-                          (dynamic_cast<const std::runtime_error*>(&e) && std::strstr(what, "shorter than the straight line"));
+                          (dynamic_cast<const std::runtime_error*>(&e) && (std::strstr(what, "shorter than the straight line") ||
+                                                                           std::strstr(what, "could not be traced back")));
   if(documented) {
     static const bool print = std::getenv("SMVG_FUZZ_REFUSALS") != nullptr;
     if(print) std::fprintf(stderr, "fuzz_flat_slivers: refused (%zu vertices): %s\n", m.points.size(), what);
@@ -303,6 +309,34 @@ void expect_straight_lines(const Mesh& m, const Flat_mesh& fm, std::size_t first
                              "(relative error %.3g, tolerance %.3g)\n", s, Rules::name(), v, d, e, std::abs(d - e) / e, tolerance);
         std::abort();
       }
+    }
+  }
+}
+
+// The shortest path from every vertex to the source: from the vertex to the
+// source, and the straight line long.
+void expect_straight_paths(const Mesh& m, const Flat_mesh& fm, std::size_t source, double tolerance)
+{
+  CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(m);
+  geodesic.add_source(vertex_descriptor(Mesh::size_type(source)));
+  geodesic.propagate();
+  for(std::size_t v = 0; v < fm.placed.size(); ++v) {
+    std::vector<Point_3> path;
+    try {
+      geodesic.shortest_path_points_to_source_points(vertex_descriptor(Mesh::size_type(v)), std::back_inserter(path));
+    } catch(const std::runtime_error& e) {
+      take_refusal(e, fm);
+      continue;
+    }
+    double length = 0;
+    for(std::size_t i = 1; i < path.size(); ++i) length += std::sqrt(CGAL::squared_distance(path[i - 1], path[i]));
+    const double e = std::sqrt(CGAL::squared_distance(fm.placed[source], fm.placed[v]));
+    if(path.empty() || path.front() != fm.placed[v] || path.back() != fm.placed[source] ||
+       !(std::abs(length - e) <= tolerance + 1e-10 * e)) {
+      dump(fm);
+      std::fprintf(stderr, "source: vertex %zu, rules: %s\nfuzz_flat_slivers: the path from vertex %zu (%zu points) is %.17g "
+                           "long, the straight line %.17g\n", source, smvg::Vtp_pruning::name(), v, path.size(), length, e);
+      std::abort();
     }
   }
 }
@@ -342,7 +376,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 1: expect_straight_lines<smvg::Chen_han_pruning>(m, fm, first_source, every_source, tolerance); break;
       case 2: expect_straight_lines<smvg::Mmp_trimming>(m, fm, first_source, every_source, tolerance); break;
       case 3: expect_straight_lines<smvg::Vtp_trimming>(m, fm, first_source, every_source, tolerance); break;
-      default: expect_straight_lines<smvg::Vtp_pruning>(m, fm, first_source, every_source, tolerance); break;
+      default:
+        expect_straight_lines<smvg::Vtp_pruning>(m, fm, first_source, every_source, tolerance);
+        expect_straight_paths(m, fm, first_source, tolerance);
+        break;
     }
   } catch(const std::exception& e) {
     take_refusal(e, fm);

@@ -450,39 +450,90 @@ TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
 // vertex as far as the window says.  On a third mesh, 11 paths were still up
 // to 2.5e-8 longer (the walk took a point to lie on the edge of a face beyond
 // a sliver, 6e-9 off it): a path whose points make a longer polyline is now
-// refused.  Every traced path is the distance long (paths 4e-12 longer are
-// kept); the refusals left are open.
-TEST(Zero_area_faces, paths_beyond_slivers_are_the_distance_long_or_refused)
+// refused.  Then 136, 7 and 373 of the paths below were still refused: at
+// copies of one point, and across clusters of slivers far smaller than the
+// distance, terms tie all round and the walk from term to term went round
+// in circles there (back through the vertex it started from, through the
+// same vertex reached in several faces, past the few ties a fork kept).
+// Now a walk passes a vertex once, and where it still fails it follows the
+// rays of the windows straight through, as Surazhsky et al. 2005 (Section
+// 3.5) trace paths: every path of these meshes is traced, the distance long.
+typedef Mesh::Face_index face_descriptor;
+typedef Mesh::Halfedge_index halfedge_descriptor;
+
+// The points a path passes, each with the faces it is a point of by the
+// mesh's connectivity (an edge crossing: both faces of the edge).
+struct Path_points
 {
-  for(const std::pair<const char*, int> mesh_and_least_traced : { std::make_pair("flat_square_with_slivers_37.off", 4620),
-                                                                   std::make_pair("flat_square_with_a_needle_fan_35.off", 9205),
-                                                                   std::make_pair("flat_square_with_slivers_43.off", 4380) }) {
-    const char* name = mesh_and_least_traced.first;
+  const Geodesic& g;
+  const Mesh& m;
+  std::vector<Point_3> points;
+  std::vector<std::vector<face_descriptor> > faces;
+  void operator()(halfedge_descriptor h, double t)
+  {
+    points.push_back(g.point(h, t));
+    faces.push_back({face(h, m)});
+    if(!is_border(opposite(h, m), m)) faces.back().push_back(face(opposite(h, m), m));
+  }
+  void operator()(vertex_descriptor v)
+  {
+    points.push_back(m.point(v));
+    faces.emplace_back();
+    for(face_descriptor f : faces_around_target(halfedge(v, m), m)) if(f != Mesh::null_face()) faces.back().push_back(f);
+  }
+  void operator()(face_descriptor f, const std::array<double, 3>& b)
+  {
+    points.push_back(g.point(Face_location(f, b)));
+    faces.push_back({f});
+  }
+};
+
+// Whether the segment from p to q lies in a face of m: a face both are
+// points of, or (at a vertex inside an edge, which slivers make) a face of
+// positive area both lie on to `tol`.
+bool on_a_common_face(const Mesh& m, const Point_3& p, const std::vector<face_descriptor>& pf, const Point_3& q,
+                      const std::vector<face_descriptor>& qf, double tol)
+{
+  for(face_descriptor f : pf) if(std::find(qf.begin(), qf.end(), f) != qf.end()) return true;
+  for(face_descriptor f : faces(m)) {
+    const halfedge_descriptor h = halfedge(f, m);
+    const K::Triangle_3 t(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+    if(!t.is_degenerate() && CGAL::squared_distance(p, t) <= tol * tol && CGAL::squared_distance(q, t) <= tol * tol)
+      return true;
+  }
+  return false;
+}
+
+TEST(Zero_area_faces, paths_beyond_slivers_are_traced_the_distance_long)
+{
+  for(const char* name : { "flat_square_with_slivers_37.off", "flat_square_with_a_needle_fan_35.off",
+                           "flat_square_with_slivers_43.off", "flat_square_with_slivers_229.off",
+                           "flat_square_with_a_source_beside_a_copy_fuzzed.off" }) {
     Mesh m;
     ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok);
-    int traced = 0;
+    const double tol = 1e-12 * bbox_diagonal(m);
     for(vertex_descriptor s : vertices(m)) {
       Geodesic g(m);
       g.add_source(s);
       g.propagate();
       for(vertex_descriptor v : vertices(m)) {
-        std::vector<Point_3> path;
+        Path_points path{g, m, {}, {}};
         try {
-          g.shortest_path_points_to_source_points(v, std::back_inserter(path));
-        } catch(const std::runtime_error&) {
+          g.shortest_path_sequence_to_source_points(v, path);
+        } catch(const std::runtime_error& e) {
+          ADD_FAILURE() << name << ", from vertex " << s << " to " << v << ": " << e.what();
           continue;
         }
-        ++traced;
-        ASSERT_FALSE(path.empty());
-        EXPECT_EQ(path.front(), m.point(v)) << name << ", from vertex " << s << " to " << v;
-        EXPECT_EQ(path.back(), m.point(s)) << name << ", from vertex " << s << " to " << v;
+        ASSERT_FALSE(path.points.empty());
+        EXPECT_EQ(path.points.front(), m.point(v)) << name << ", from vertex " << s << " to " << v;
+        EXPECT_EQ(path.points.back(), m.point(s)) << name << ", from vertex " << s << " to " << v;
+        for(std::size_t i = 1; i < path.points.size(); ++i)
+          EXPECT_TRUE(on_a_common_face(m, path.points[i - 1], path.faces[i - 1], path.points[i], path.faces[i], tol))
+            << name << ", from vertex " << s << " to " << v << ": points " << i - 1 << " and " << i;
         // The library refuses a path longer than its distance by 1e-10 of it.
-        EXPECT_NEAR(polyline_length(path), g.distance(v), 1e-10) << name << ", from vertex " << s << " to " << v;
+        EXPECT_NEAR(polyline_length(path.points), g.distance(v), 1e-10) << name << ", from vertex " << s << " to " << v;
       }
     }
-    // 4,625 of 4,761, 9,209 of 9,216, 4,388 of 4,761 (a walk to the smallest
-    // terms only: 4,597, 9,175, 4,271).
-    EXPECT_GE(traced, mesh_and_least_traced.second) << name;
   }
 }
 

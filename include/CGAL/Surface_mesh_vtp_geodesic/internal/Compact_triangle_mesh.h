@@ -101,6 +101,46 @@ struct Compact_triangle_mesh
   }
   FT twin_offset(Index h) const { return is_measured_from_its_fine_end(h) ? FT(0) : length[h]; }
 
+  /*
+    The frame of the twin of the side AC (left) or CB (right) of the face of
+    h, as a rigid motion of the frame of h (whose frame is `fr`): a point
+    (x, y) there is ((x - ox) ux + (y - oy) uy, (y - oy) ux - (x - ox) uy)
+    in the twin's frame, the face beyond that side at y > 0.  The directions
+    are read off the layouts of the halfedges from A and from B, never from
+    the difference of two coordinates: (L - cx) / |CB| would lose every
+    digit when CB is far shorter than L (a needle's tip).  Undefined for a
+    side of length 0 (left) or an input edge of length 0 (right: the motion
+    is then the identity).
+  */
+  struct Frame_motion
+  {
+    FT ox, oy, ux, uy;
+    void apply(const FT& x, const FT& y, FT& tx, FT& ty) const
+    {
+      const FT dx = x - ox, dy = y - oy;
+      tx = dx * ux + dy * uy;
+      ty = dy * ux - dx * uy;
+    }
+  };
+  Frame_motion motion_to_side(Index h, const Frame& fr, bool left) const
+  {
+    const Index side = left ? prev_halfedge(h) : next_halfedge(h);
+    const Index twin = opposite_halfedge[side];
+    const bool from_end = twin != null_index && anchored_at_end[twin];
+    Frame_motion m;
+    if(left) {
+      // From A (or C) along AC.
+      if(from_end) { m.ox = fr.cx; m.oy = fr.cy; } else { m.ox = fr.a; m.oy = FT(0); }
+      m.ux = apex_x[h] / length[side]; m.uy = apex_y[h] / length[side];
+    } else {
+      // From C (or B) along CB.
+      const FT& L = length[h];
+      if(from_end) { m.ox = fr.b; m.oy = FT(0); } else { m.ox = fr.cx; m.oy = fr.cy; }
+      m.ux = L > FT(0) ? apex_x[side] / L : FT(1); m.uy = L > FT(0) ? -apex_y[side] / L : FT(0);
+    }
+    return m;
+  }
+
   // Per vertex: the halfedges leaving it (one per incident face corner).
   Huge_page_vector<Index> corner_begin;
   Huge_page_vector<Index> corners;

@@ -67,14 +67,27 @@ Path_event<FT> source_event(const Surface_distance_field<FT>& field, Index v)
 // leads to a source), a few per place and within budgets of places, ways
 // back and steps.  Merged windows give terms to within their error bounds:
 // an approximate walk is not held to that bound, and takes the smallest
-// term only.
+// term only.  With `follow_rays`, the last resort where terms tie all round
+// (copies of one point, clusters of slivers far smaller than their
+// distance), a step through a window goes on as Surazhsky et al. 2005
+// (Section 3.5) describe: along the window's ray, its pseudo-source
+// unfolded face after face, to that vertex (see along_the_ray); the copies
+// of a point are one place; forks keep more terms; and terms tie to the
+// rounding of the frames too (see slack).
 template <class FT, class Accepts>
 Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, std::array<FT, 3> b,
-                              std::vector<Path_event<FT> >& events, const Accepts& accepts, bool search)
+                              std::vector<Path_event<FT> >& events, const Accepts& accepts, bool search,
+                              bool follow_rays)
 {
   typedef Distance_witness<FT> Witness;
   typedef Path_event<FT> Event;
-  typedef std::pair<Witness, Index> Term;   // a term and the face it lies in
+  // A term, the face it lies in and, where it is a term of a copy of the
+  // vertex the walk is at (see choose), that copy.
+  struct Term
+  {
+    Witness witness;
+    Index face = null_index, copy = null_index;
+  };
   const Compact_triangle_mesh<FT>& mesh = field.mesh();
 
   // Where the walk is: at vertex v, or at b in f.
@@ -84,8 +97,12 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     std::array<FT, 3> b;
     Index excluded;   // the halfedge the walk just crossed, seen from the new face
     FT left;          // the distance the steps so far leave to walk
+    // On the ray of a window (follow_rays): the point at x on `excluded`,
+    // the window's pseudo-source at (qx, qy > 0) in its frame, sigma there.
+    bool on_ray;
+    FT x, qx, qy, sigma;
   };
-  Place at{null_index, f, b, null_index, FT(0)};
+  Place at{null_index, f, b, null_index, FT(0), false, FT(0), FT(0), FT(0), FT(0)};
   for(int k = 0; k < 3; ++k) if(b[k] == FT(1)) at.v = mesh.origin[3 * f + k];
   // Start in the face the witness lies in (another one for a point of a zero-area face).
   at.left = at.v != null_index ? field.vertex_distance(at.v) : field.best_at_point(at.f, at.b).value;
@@ -105,39 +122,74 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   };
   std::vector<Fork> forks;
   const std::size_t max_forks = 64;    // held at once: beyond, a walk through ties takes the smallest term
-  const std::size_t max_others = 4;    // terms kept at a fork
+  // Terms kept at a fork: following rays, more (the copies of one point, a
+  // cluster of slivers, are many ways on that tie).
+  const std::size_t max_others = follow_rays ? 16 : 4;
   std::size_t ways_back = 64;          // the other terms followed, at most
   const std::size_t max_steps = 4 * (mesh.number_of_faces + mesh.number_of_vertices) + 16;   // in all
-  const FT slack = FT(1000) * field.tie() * at.left;
+  // Terms this far beyond what is left to walk still tie.  Following rays,
+  // also beyond the rounding of the frames they are computed in, whose edges
+  // reach the internal mesh's unit (Compact_triangle_mesh::length_scale): a
+  // distance far below it, across a cluster of slivers, is known to that.
+  const FT slack = FT(1000) * field.tie() * (at.left + (follow_rays ? FT(1) : FT(0)));
   std::vector<Term> terms;
+  std::vector<Index> copies;
 
   // The term to follow from here, the smallest as best_in_face and
   // best_at_vertex choose it; the others within the bound make a fork.
   auto choose = [&](Term& chosen) {
     const FT bound = at.left + slack;
+    chosen = Term();
     if(!search || field.is_approximate()) {
-      chosen.second = at.f;
-      chosen.first = at.v != null_index ? field.best_at_vertex(at.v, chosen.second, walked)
-                                        : field.best_in_face(at.f, at.b, at.excluded, null_index, walked);
-      return chosen.first.kind != Witness::Kind::none && (field.is_approximate() || chosen.first.value <= bound);
+      chosen.face = at.f;
+      chosen.witness = at.v != null_index ? field.best_at_vertex(at.v, chosen.face, walked)
+                                          : field.best_in_face(at.f, at.b, at.excluded, null_index, walked);
+      return chosen.witness.kind != Witness::Kind::none && (field.is_approximate() || chosen.witness.value <= bound);
     }
     const auto cutoff = [&] { return bound; };
     terms.clear();
-    if(at.v != null_index)
-      field.for_each_term_at_vertex(at.v, walked, cutoff,
-                                    [&](const Witness& w, Index g) { terms.push_back(Term(w, g)); });
-    else
+    if(at.v == null_index)
       field.for_each_term_in_face(at.f, at.b, at.excluded, null_index, walked, cutoff,
-                                  [&](const Witness& w) { terms.push_back(Term(w, at.f)); });
+                                  [&](const Witness& w) { terms.push_back(Term{w, at.f, null_index}); });
+    else if(!follow_rays)
+      field.for_each_term_at_vertex(at.v, walked, cutoff,
+                                    [&](const Witness& w, Index g) { terms.push_back(Term{w, g, null_index}); });
+    else {
+      // The copies of the vertex (vertices a zero step away, and theirs) are
+      // one point: their terms are the point's, not ways to other forks (a
+      // cluster of copies made a search of their orders).
+      copies.assign(1, at.v);
+      for(std::size_t k = 0; k < copies.size(); ++k)
+        field.for_each_term_at_vertex(copies[k], walked, cutoff, [&](const Witness& w, Index g) {
+          if(w.kind != Witness::Kind::vertex || !w.zero_step) terms.push_back(Term{w, g, copies[k]});
+          else if(std::find(copies.begin(), copies.end(), w.vertex) == copies.end()) copies.push_back(w.vertex);
+        });
+      terms.erase(std::remove_if(terms.begin(), terms.end(), [&](const Term& t) {
+                    return t.witness.kind == Witness::Kind::vertex &&
+                           std::find(copies.begin(), copies.end(), t.witness.vertex) != copies.end();
+                  }), terms.end());
+    }
     if(terms.empty()) return false;
+    // A vertex, or a crossing of an edge, reached through several faces is
+    // one way on (the smallest), not several forks.
+    const auto same_way = [](const Witness& p, const Witness& q) {
+      return p.kind == q.kind && ((p.kind == Witness::Kind::vertex && p.vertex == q.vertex) ||
+                                  (p.kind == Witness::Kind::window && p.halfedge == q.halfedge && p.crossing == q.crossing));
+    };
+    for(std::size_t i = 0; i < terms.size(); ++i)
+      for(std::size_t j = i + 1; j < terms.size(); ) {
+        if(!same_way(terms[i].witness, terms[j].witness)) { ++j; continue; }
+        if(terms[j].witness.value < terms[i].witness.value) terms[i] = terms[j];
+        terms.erase(terms.begin() + j);
+      }
     std::size_t best = 0;
     for(std::size_t i = 1; i < terms.size(); ++i)
-      if(field.replaces(terms[i].first.value, terms[i].first.zero_step, terms[best].first)) best = i;
+      if(field.replaces(terms[i].witness.value, terms[i].witness.zero_step, terms[best].witness)) best = i;
     chosen = terms[best];
     terms.erase(terms.begin() + best);
     if(!terms.empty() && forks.size() < max_forks) {
       // The smallest few, the smallest last.
-      const auto larger = [](const Term& p, const Term& q) { return q.first.value < p.first.value; };
+      const auto larger = [](const Term& p, const Term& q) { return q.witness.value < p.witness.value; };
       if(terms.size() > max_others) {
         std::nth_element(terms.begin(), terms.end() - max_others, terms.end(), larger);
         terms.erase(terms.begin(), terms.end() - max_others);
@@ -163,6 +215,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   auto step_to_vertex = [&](Index to) {
     at.v = to;
     at.left = field.vertex_distance(to);
+    at.on_ray = false;
     walked.push_back(to);
     Event e{Event::Kind::vertex};
     e.vertex = to;
@@ -171,8 +224,9 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   enum class Step { moved, reached, stuck };
   // Takes the step the term says, from where the walk is.
   auto follow = [&](const Term& term) {
-    const Witness& w = term.first;
-    at.f = term.second;
+    if(term.copy != null_index && term.copy != at.v) step_to_vertex(term.copy);   // a zero step
+    const Witness& w = term.witness;
+    at.f = term.face;
     switch(w.kind) {
     case Witness::Kind::none:
       return Step::stuck;
@@ -199,7 +253,8 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     // it is, or, right at the vertex, this way ends.
     if(!(from_origin > tolerance) || !(to_end > tolerance)) {
       const Index near = mesh.origin[from_origin > tolerance ? next_halfedge(h) : h];
-      if(field.vertex_distance(near) <= w.value_at_crossing + slack) {
+      if(field.vertex_distance(near) <= w.value_at_crossing + slack &&
+         std::find(walked.begin(), walked.end(), near) == walked.end()) {
         step_to_vertex(near);
         return Step::moved;
       }
@@ -222,7 +277,93 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     at.excluded = o;
     at.v = null_index;
     at.left = w.value_at_crossing;
+    // The same points in the frame of o: x becomes twin_offset - x, y becomes -y.
+    const FT twin = mesh.twin_offset(h);
+    at.on_ray = follow_rays && w.source_y < FT(0);
+    at.x = twin - w.crossing;
+    at.qx = twin - w.source_x;
+    at.qy = -w.source_y;
+    at.sigma = w.sigma;
     return Step::moved;
+  };
+
+  // One step along the ray the walk is on, in the face it is in: to the
+  // pseudo-source, a vertex of the face (or one inside an edge of it) as far
+  // as the window says, if the ray ends here; else across the side it
+  // leaves through, into the face beyond (or to the vertex it passes there).
+  // False, with nothing changed, where the ray cannot go on (a border, a
+  // pseudo-source that is no such vertex, rounding): a term is chosen there.
+  auto along_the_ray = [&]() {
+    const Index g = at.excluded, fg = face_of(g);
+    const typename Compact_triangle_mesh<FT>::Frame fr = mesh.frame(g);
+    const FT &x = at.x, &qx = at.qx, &qy = at.qy;
+    // cross(A - C, Q - C) and cross(C - B, Q - B): Q inside the face where
+    // neither is negative.  A pseudo-source within rounding of the point
+    // gives the ray no direction: the ray ends there too.
+    const FT near = FT(relative_vertex_snapping_tolerance()) * mesh.length[g];
+    const bool inside = (!((fr.a - fr.cx) * (qy - fr.cy) + fr.cy * (qx - fr.cx) < FT(0)) &&
+                         !((fr.cx - fr.b) * qy - fr.cy * (qx - fr.b) < FT(0))) ||
+                        (x - qx) * (x - qx) + qy * qy <= near * near;
+    if(inside) {
+      Index nearest = null_index;
+      FT nearest_d2 = internal::infinity<FT>(), step = FT(0);
+      auto consider = [&](Index v, const std::array<FT, 3>& bv) {
+        FT vx, vy;
+        point_in_halfedge_frame(mesh, g, bv, vx, vy);
+        const FT d2 = (vx - qx) * (vx - qx) + (vy - qy) * (vy - qy);
+        if(d2 < nearest_d2) { nearest_d2 = d2; nearest = v; step = CGAL::sqrt((vx - x) * (vx - x) + vy * vy); }
+      };
+      for(int k = 0; k < 3; ++k) consider(mesh.origin[3 * fg + k], corner_barycentric<FT>(3 * fg + k));
+      mesh.for_each_vertex_on_an_edge_of(fg, [&](const typename Compact_triangle_mesh<FT>::Vertex_on_edge& e) {
+        consider(e.vertex, e.barycentric);
+      });
+      if(std::find(walked.begin(), walked.end(), nearest) != walked.end() ||
+         !(field.vertex_distance(nearest) + step <= at.left + slack))
+        return false;
+      step_to_vertex(nearest);
+      return true;
+    }
+    // Q lies left of the ray from X to C: the ray leaves through CA.
+    const bool left = (fr.cx - x) * qy - fr.cy * (qx - x) > FT(0);
+    const Index side = left ? prev_halfedge(g) : next_halfedge(g), twin = mesh.opposite_halfedge[side];
+    if(twin == null_index || !(mesh.length[side] > FT(0)) || !(mesh.length[g] > FT(0))) return false;
+    const typename Compact_triangle_mesh<FT>::Frame_motion motion = mesh.motion_to_side(g, fr, left);
+    FT ex, ey, tqx, tqy;
+    motion.apply(x, FT(0), ex, ey);
+    motion.apply(qx, qy, tqx, tqy);
+    if(!(tqy > FT(0)) || !(tqy > ey)) return false;
+    const FT lo = mesh.origin_x(twin), hi = mesh.end_x(twin), L = mesh.length[twin];
+    const FT c = (std::min)((std::max)(ex + (tqx - ex) * (-ey) / (tqy - ey), lo), hi);
+    const FT left_after = at.sigma + CGAL::sqrt((tqx - c) * (tqx - c) + tqy * tqy);
+    if(!(left_after <= at.left + slack)) return false;
+    // Through a vertex: the ray goes on from there as its distance says
+    // (a ray passing close by goes on past it: a cluster of slivers holds
+    // vertices close to the ray and tied with it, whose distances come from
+    // elsewhere).
+    const FT from_origin = c - lo, to_end = hi - c;
+    if(!(from_origin > FT(0)) || !(to_end > FT(0))) {
+      const Index through = mesh.origin[from_origin > FT(0) ? next_halfedge(twin) : twin];
+      if(std::find(walked.begin(), walked.end(), through) != walked.end() ||
+         !(field.vertex_distance(through) <= left_after + slack))
+        return false;
+      step_to_vertex(through);
+      return true;
+    }
+    Event e{Event::Kind::edge_crossing};
+    e.halfedge = side;      // from its origin, the end of twin
+    e.t = to_end / L;
+    events.push_back(e);
+    at.f = face_of(twin);
+    const int j = twin % 3;
+    at.b[j] = e.t;
+    at.b[(j + 1) % 3] = FT(1) - e.t;
+    at.b[(j + 2) % 3] = FT(0);
+    at.excluded = twin;
+    at.left = left_after;
+    at.x = c;
+    at.qx = tqx;
+    at.qy = tqy;
+    return true;
   };
 
   for(std::size_t step = 0; step < max_steps; ++step) {
@@ -231,6 +372,8 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     if(at.v != null_index && field.vertex_distance(at.v) == FT(0)) {   // at a source, or on one: a zero step to it
       if(!field.is_vertex_source(at.v)) events.push_back(source_event(field, at.v));
       if(accepts(events)) return Walk_outcome::reached;
+    } else if(at.on_ray && along_the_ray()) {
+      s = Step::moved;
     } else if(choose(term)) {
       s = follow(term);
     }
@@ -245,8 +388,9 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
 
 // A path along edges from vertex `start` to a vertex at distance 0 (a source
 // or on one) whose every step u -> w is tight, D(w) + |uw| = D(u) to
-// rounding: its length is D(start) to rounding.  Breadth-first; false if
-// there is none.
+// rounding (of D(u), or of the internal unit the distances are computed in
+// for a D(u) far below it): its length is D(start) to rounding.
+// Breadth-first; false if there is none.
 template <class FT>
 bool tight_edge_path(const Surface_distance_field<FT>& field, Index start, std::vector<Index>& path)
 {
@@ -264,7 +408,7 @@ bool tight_edge_path(const Surface_distance_field<FT>& field, Index start, std::
       std::reverse(path.begin(), path.end());
       return true;
     }
-    const FT bound = field.vertex_distance(u) * one_plus_tie;
+    const FT bound = field.vertex_distance(u) * one_plus_tie + field.tie();
     for(Index c = mesh.corner_begin[u]; c < mesh.corner_begin[u + 1]; ++c) {
       const Index h = mesh.corners[c], hp = prev_halfedge(h);
       const std::pair<Index, FT> steps[] = { {mesh.origin[next_halfedge(h)], mesh.length[h]}, {mesh.origin[hp], mesh.length[hp]} };
@@ -295,8 +439,12 @@ bool backtrace_shortest_path(const Surface_distance_field<FT>& field, Index f, c
   std::vector<Event> events;
   // The search gathers every tied term at each step: only where the walk
   // to the smallest ones failed.
-  Walk_outcome o = walk_to_a_source(field, f, b, events, accepts, false);
-  if(o == Walk_outcome::dead_end) o = walk_to_a_source(field, f, b, events, accepts, true);
+  Walk_outcome o = walk_to_a_source(field, f, b, events, accepts, false, false);
+  if(o == Walk_outcome::dead_end) o = walk_to_a_source(field, f, b, events, accepts, true, false);
+  // Where terms tie all round (a cluster of slivers, copies of one point),
+  // a walk from term to term can go round in circles there: the rays of
+  // the windows go straight through.
+  if(o == Walk_outcome::dead_end) o = walk_to_a_source(field, f, b, events, accepts, true, true);
   if(o == Walk_outcome::unreachable) return false;
   if(o == Walk_outcome::dead_end) {
     const Compact_triangle_mesh<FT>& mesh = field.mesh();

@@ -61,6 +61,7 @@ struct Distance_witness
   bool zero_step = false;        // vertex: at the same point (a zero-length edge, a pinch's copy, up to rounding)
   FT crossing = FT(0);           // window: where the path crosses that halfedge, from its origin
   FT value_at_crossing = FT(0);  // window: the distance it gives there
+  FT source_x = FT(0), source_y = FT(0), sigma = FT(0);   // window: its pseudo-source in the halfedge's frame, and its distance
   Index source = null_index;     // the source the path comes from
   std::array<FT, 3> source_barycentric{};   // kind == source: the source point in the face
 };
@@ -187,6 +188,7 @@ public:
         Witness w;
         w.kind = Witness::Kind::window; w.value = d; w.halfedge = h; w.crossing = c; w.source = source;
         w.value_at_crossing = at_edge_point(r, c);
+        w.source_x = r.px; w.source_y = r.py; w.sigma = r.sigma;
         w.zero_step = is_zero_step(CGAL::sqrt(dx * dx + y[i] * y[i]), d);
         visit(w);
       });

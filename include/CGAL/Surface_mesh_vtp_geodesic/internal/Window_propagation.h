@@ -584,10 +584,8 @@ private:
   // The output frame of the left (AC) or right (CB) edge of the face of h,
   // that of `target`, the halfedge opposite to that edge (its origin at
   // either end, see Compact_triangle_mesh::frame), expressed as a rigid
-  // motion of the frame of h.  The directions are read off the layouts of
-  // the halfedges from A and from B, never from the difference of two
-  // coordinates: (L - cx) / |CB| would lose every digit when CB is far
-  // shorter than L (a needle's tip).  Nothing crosses an input edge of length 0.
+  // motion of the frame of h (Compact_triangle_mesh::motion_to_side).
+  // Nothing crosses an input edge of length 0.
   //
   // A ray's key is where it entered the face along the path of the two
   // other edges, measured from the vertex they share (B for the left
@@ -603,19 +601,14 @@ private:
     Output_frame& o = m_frame;
     o.left = left;
     o.target = target;
+    o.motion = m_mesh.motion_to_side(h, fr, left);
     if(left) {
       o.length = m_mesh.length[hp];
-      // From A (or C) along AC.
-      if(from_end) { o.ox = fr.cx; o.oy = fr.cy; } else { o.ox = fr.a; o.oy = FT(0); }
-      o.ux = m_mesh.apex_x[h] / o.length; o.uy = m_mesh.apex_y[h] / o.length;
       o.key_origin = fr.b;
       o.start_vertex = va; o.end_vertex = vc;
       o.d_start = D[va]; o.d_end = D[vc]; o.d_far = D[vb];
     } else {
       o.length = m_mesh.length[hn];
-      // From C (or B) along CB.
-      if(from_end) { o.ox = fr.b; o.oy = FT(0); } else { o.ox = fr.cx; o.oy = fr.cy; }
-      o.ux = L > FT(0) ? m_mesh.apex_x[hn] / L : FT(1); o.uy = L > FT(0) ? -m_mesh.apex_y[hn] / L : FT(0);
       o.key_origin = fr.a;
       o.start_vertex = vc; o.end_vertex = vb;
       o.d_start = D[vc]; o.d_end = D[vb]; o.d_far = D[va];
@@ -633,10 +626,7 @@ private:
 
   void to_output(const FT& x, const FT& y, FT& ox, FT& oy) const
   {
-    const Output_frame& o = m_frame;
-    const FT dx = x - o.ox, dy = y - o.oy;
-    ox = dx * o.ux + dy * o.uy;
-    oy = dy * o.ux - dx * o.uy;
+    m_frame.motion.apply(x, y, ox, oy);
   }
 
   // Where the ray from the pseudo-source (qx, qy) through the input edge
@@ -999,7 +989,7 @@ private:
     FT far_from_the_edge;       // a source farther than this from it is not on it to rounding
     FT start_x, end_x;          // the output edge's ends in the output frame
     FT input_a, input_b;        // the input edge's ends in the input frame
-    FT ox, oy, ux, uy;          // origin and x axis of the output frame in the input frame
+    typename Mesh::Frame_motion motion;   // from the input frame to the output frame
     FT key_origin;              // where keys count from, in the input frame
     Index start_vertex, end_vertex;   // the output edge's ends
     FT d_start, d_end, d_far;   // distances at the output edge's ends and the far input vertex
