@@ -102,8 +102,8 @@ struct Compact_triangle_mesh
   FT twin_offset(Index h) const { return is_measured_from_its_fine_end(h) ? FT(0) : length[h]; }
 
   /*
-    The frame of the twin of the side AC (left) or CB (right) of the face of
-    h, as a rigid motion of the frame of h (whose frame is `fr`): a point
+    The frame of `twin`, the twin of the side AC (left) or CB (right) of the
+    face of h, as a rigid motion of the frame of h (which is `fr`): a point
     (x, y) there is ((x - ox) ux + (y - oy) uy, (y - oy) ux - (x - ox) uy)
     in the twin's frame, the face beyond that side at y > 0.  The directions
     are read off the layouts of the halfedges from A and from B, never from
@@ -122,11 +122,10 @@ struct Compact_triangle_mesh
       ty = dy * ux - dx * uy;
     }
   };
-  Frame_motion motion_to_side(Index h, const Frame& fr, bool left) const
+  Frame_motion motion_to_side(Index h, const Frame& fr, bool left, Index twin) const
   {
     const Index side = left ? prev_halfedge(h) : next_halfedge(h);
-    const Index twin = opposite_halfedge[side];
-    const bool from_end = twin != null_index && anchored_at_end[twin];
+    const bool from_end = anchored_at_end[twin];
     Frame_motion m;
     if(left) {
       // From A (or C) along AC.

@@ -327,7 +327,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
     const bool left = (fr.cx - x) * qy - fr.cy * (qx - x) > FT(0);
     const Index side = left ? prev_halfedge(g) : next_halfedge(g), twin = mesh.opposite_halfedge[side];
     if(twin == null_index || !(mesh.length[side] > FT(0)) || !(mesh.length[g] > FT(0))) return false;
-    const typename Compact_triangle_mesh<FT>::Frame_motion motion = mesh.motion_to_side(g, fr, left);
+    const typename Compact_triangle_mesh<FT>::Frame_motion motion = mesh.motion_to_side(g, fr, left, twin);
     FT ex, ey, tqx, tqy;
     motion.apply(x, FT(0), ex, ey);
     motion.apply(qx, qy, tqx, tqy);

@@ -601,7 +601,7 @@ private:
     Output_frame& o = m_frame;
     o.left = left;
     o.target = target;
-    o.motion = m_mesh.motion_to_side(h, fr, left);
+    o.motion = m_mesh.motion_to_side(h, fr, left, target);
     if(left) {
       o.length = m_mesh.length[hp];
       o.key_origin = fr.b;
