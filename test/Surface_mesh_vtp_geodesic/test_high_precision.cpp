@@ -12,21 +12,31 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include <atomic>
+#include <fstream>
 #include <random>
 
 namespace {
 
 using namespace vtp_test;
 
-// Distances from s with the traits of kernel K2, the points of m converted.
-template <class K2>
-std::vector<typename K2::FT> distances_with_kernel(const Mesh& m, vertex_descriptor s)
+template <class Geodesic>
+void add_source(Geodesic& g, vertex_descriptor v) { g.add_source(v); }
+template <class Geodesic>
+void add_source(Geodesic& g, const Location& l)
+{
+  typedef typename Geodesic::FT FT;
+  g.add_source(l.first, {{FT(l.second[0]), FT(l.second[1]), FT(l.second[2])}});
+}
+
+// Distances from s (a vertex or a Location) with the traits of kernel K2, the points of m converted.
+template <class K2, class Source>
+std::vector<typename K2::FT> distances_with_kernel(const Mesh& m, const Source& s)
 {
   const CGAL::Cartesian_converter<K, K2> convert;
   auto points = boost::make_function_property_map<vertex_descriptor>([&](vertex_descriptor v) { return convert(m.point(v)); });
   typedef CGAL::Surface_mesh_vtp_geodesic_traits<K2> Traits;
   CGAL::Surface_mesh_vtp_geodesic<Mesh, Traits, decltype(points)> g(m, points, Traits());
-  g.add_source(s);
+  add_source(g, s);
   g.propagate();
   std::vector<typename K2::FT> d;
   for(vertex_descriptor v : vertices(m)) d.push_back(g.distance(v));
@@ -107,6 +117,53 @@ TEST(High_precision, a_fan_of_faces_1e16_times_longer_than_the_cluster_it_surrou
 // them to better than 16, and the distance between them comes out 20 for 24.4,
 // below the straight line: propagate() reports that rather than return it.
 // 512-bit Gmpfr answers the mesh.
+// Points of faces and edges beside slivers of real meshes (a hostile sweep:
+// CGAL's elephant, cube-meshed and sphere with 40 random T-junctions closed
+// by slivers, needles and flaps each): double agrees with 512-bit Gmpfr to
+// 1e-12 of the diagonal.  Pencils whose source lay within 1e-7 of an edge's
+// length from its line used to take in the source's foot: on the elephant
+// 4 vertices silently 3.1e-11 of the diagonal too short, the two others
+// refused as shorter than the straight line.  Sources given as in the
+// tool's `f:F:b` (barycentric on the face's vertices in file order).
+TEST(High_precision, sources_beside_slivers_of_real_meshes)
+{
+  const Gmpfr_precision precision(512);
+  struct Case { const char* mesh; std::size_t face; std::array<double, 3> file_order; };
+  const Case cases[] = {
+    { "elephant_with_slivers_swept.off", 5655, {{1e-9, 0.5, 0.49999999900000003}} },
+    { "cube_meshed_with_slivers_swept.off", 1854, {{0.5, 0.5, 0}} },
+    { "sphere_with_slivers_swept.off", 378, {{1e-9, 0.5, 0.49999999900000003}} } };
+  for(const Case& c : cases) {
+    SCOPED_TRACE(c.mesh);
+    Mesh m;
+    ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + c.mesh, m), Load_status::ok);
+    const Mesh::Face_index f(static_cast<Mesh::size_type>(c.face));
+    // The face's line in the file (these have no comments), then its corners
+    // in the order of a Location: the sources of the halfedges from halfedge(f).
+    std::ifstream in(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + c.mesh);
+    std::string header, line;
+    std::size_t nv = 0, nf = 0, ne = 0, n = 0;
+    in >> header >> nv >> nf >> ne;
+    std::getline(in, line);
+    for(std::size_t i = 0; i < nv + c.face; ++i) std::getline(in, line);
+    std::array<std::size_t, 3> in_file;
+    ASSERT_TRUE(in >> n >> in_file[0] >> in_file[1] >> in_file[2]);
+    ASSERT_EQ(n, 3u);
+    std::array<double, 3> b{{-1, -1, -1}};
+    int k = 0;
+    for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, m), m)) {
+      for(int j = 0; j < 3; ++j)
+        if(std::size_t(source(h, m)) == in_file[j]) b[k] = c.file_order[j];
+      ++k;
+    }
+    ASSERT_TRUE(b[0] >= 0 && b[1] >= 0 && b[2] >= 0) << "face " << c.face << " is not the file's";
+    const Location source(f, b);
+    const std::vector<double> epick = distances_with_kernel<K>(m, source);
+    const std::vector<double> mpfr = to_double(distances_with_kernel<CGAL::Simple_cartesian<CGAL::Gmpfr> >(m, source));
+    EXPECT_TRUE(distances_match(epick, mpfr, 1e-12 * bbox_diagonal(m), "512-bit Gmpfr"));
+  }
+}
+
 TEST(High_precision, distances_below_the_straight_line_are_reported)
 {
   Mesh m;

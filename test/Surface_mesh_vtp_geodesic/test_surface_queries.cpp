@@ -292,6 +292,35 @@ INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Border_edge_sources,
                          ::testing::Values("mushroom.off", "b9_mesh.off", "elephant-with-holes.off"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return sanitize_test_name(i.param); });
 
+// Sources a billionth of an edge from a vertex (a point picked next to it),
+// inside a face and on an edge: rays from there through the vertex turn by a
+// wide angle over an ulp, but the distances are as well defined as anywhere.
+// (Pencils whose source lay within 1e-7 of an edge's length from the edge's
+// line took in the source's foot: paths that do not exist past a convex
+// vertex, up to 1.4e-9 too short on these meshes, some shorter than the
+// straight line and refused.)
+class Sources_beside_a_vertex : public Surface_queries {};
+
+TEST_P(Sources_beside_a_vertex, match_smsp)
+{
+  const std::size_t nf = num_faces(*mesh);
+  for(std::size_t k = 0; k < 6; ++k) {
+    const face_descriptor f(static_cast<Mesh::size_type>((k * 2654435761u + 17) % nf));
+    const int i = static_cast<int>(k % 3);
+    std::array<double, 3> b{{1e-9, 1e-9, 1e-9}};
+    b[i] = 1 - 2e-9;
+    SCOPED_TRACE("face " + std::to_string(std::size_t(f)) + ", corner " + std::to_string(i));
+    check({}, {Location(f, b)});
+    halfedge_descriptor h = halfedge(f, *mesh);
+    for(int j = 0; j < i; ++j) h = next(h, *mesh);
+    check_edge_source(*mesh, h, 1e-9, tolerance);                 // from corner i, beside it
+    check_edge_source(*mesh, prev(h, *mesh), 1 - 1e-9, tolerance);   // to corner i, beside it
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Sources_beside_a_vertex, ::testing::Values("eight.off", "elephant.off", "cow.off"),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return sanitize_test_name(i.param); });
+
 INSTANTIATE_TEST_SUITE_P(Cgal_meshes, Surface_queries,
                          ::testing::Values("elephant.off", "mushroom.off", "cow.off", "b9_mesh.off"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return sanitize_test_name(i.param); });

@@ -361,7 +361,7 @@ private:
       w.lineage = lineage;
       w.k0 = w.k1 = FT(0);                      // v, where the path b -> v -> a bends (see begin_output)
       w.exact0 = w.exact1 = true;
-      mind_a_source_on_the_edge(w, m_relative_proximity_tolerance, m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : L);
+      mind_a_source_on_the_edge(w, m_rounding, m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : L);
       w.hops_left = hops_left_after(target);   // about to cross its edge
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
@@ -654,7 +654,10 @@ private:
   // two windows of that source would leave a wide fan of directions out for
   // good, so a window with the source's foot that close beside it takes the
   // foot in: the paths it adds are shorter than ones through its interval by
-  // at most twice that distance.
+  // at most twice that distance.  Only to rounding (`relative` is the
+  // engine's 8 ulps): those paths need not exist (past a convex vertex they
+  // do not), and at the vertex proximity tolerance, 1e-7, a source picked
+  // 1e-9 of an edge from a vertex came out up to 1.4e-9 too short.
   static void mind_a_source_on_the_edge(Window& w, const FT& relative, const FT& length)
   {
     const FT near = relative * (std::max)(CGAL::abs(w.px), length);
@@ -751,7 +754,7 @@ private:
     // within the edge's length of its origin.)
     if(!(-n.py > o.far_from_the_edge)) {
       let_an_end_beside_the_source_emit(n);
-      mind_a_source_on_the_edge(n, m_relative_proximity_tolerance, o.rounding_length);
+      mind_a_source_on_the_edge(n, m_rounding, o.rounding_length);
     }
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
     if(misses_goal(n, o.target)) { ++m_stats->pruned_off_goal; return; }
