@@ -19,6 +19,8 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -53,6 +55,40 @@ Path_event<FT> source_event(const Surface_distance_field<FT>& field, Index v)
   e.face = s.face;
   e.barycentric = s.barycentric;
   return e;
+}
+
+// A vertex, or a crossing of an edge, reached through several faces is one
+// way on, not several forks: of the terms that lead there, the smallest
+// (the first of equal ones) stays, at the place of the first.  By sorting
+// (`order` is scratch): a cluster of copies of one point holds thousands of
+// terms, which erasing pair by pair moved about quadratically.
+template <class Term>
+void keep_one_term_per_way(std::vector<Term>& terms, std::vector<std::size_t>& order)
+{
+  typedef typename std::remove_reference<decltype(terms[0].witness)>::type Witness;
+  const auto way = [&terms](std::size_t i) {
+    const Witness& w = terms[i].witness;
+    // Only vertices and crossings are ways shared: any other term is its own.
+    if(w.kind == Witness::Kind::vertex) return std::make_tuple(0, std::size_t(w.vertex), decltype(w.crossing)(0));
+    if(w.kind == Witness::Kind::window) return std::make_tuple(1, std::size_t(w.halfedge), w.crossing);
+    return std::make_tuple(2, i, decltype(w.crossing)(0));
+  };
+  order.resize(terms.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return way(i) < way(j); });
+  std::vector<bool> kept(terms.size(), false);
+  for(std::size_t a = 0; a < order.size();) {
+    std::size_t b = a + 1, best = order[a];
+    for(; b < order.size() && way(order[b]) == way(order[a]); ++b)
+      if(terms[order[b]].witness.value < terms[best].witness.value) best = order[b];
+    if(best != order[a]) terms[order[a]] = terms[best];   // order[a] is the group's first place
+    kept[order[a]] = true;
+    a = b;
+  }
+  std::size_t n = 0;
+  for(std::size_t i = 0; i < terms.size(); ++i)
+    if(kept[i]) { if(n != i) terms[n] = terms[i]; ++n; }
+  terms.resize(n);
 }
 
 // The walk from b in f to a source; the events go to `events`.  A step
@@ -134,6 +170,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
   const FT slack = FT(1000) * field.tie() * (at.left + (follow_rays ? FT(1) : FT(0)));
   std::vector<Term> terms;
   std::vector<Index> copies;
+  std::vector<std::size_t> by_way;
 
   // The term to follow from here, the smallest as best_in_face and
   // best_at_vertex choose it; the others within the bound make a fork.
@@ -170,18 +207,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
                   }), terms.end());
     }
     if(terms.empty()) return false;
-    // A vertex, or a crossing of an edge, reached through several faces is
-    // one way on (the smallest), not several forks.
-    const auto same_way = [](const Witness& p, const Witness& q) {
-      return p.kind == q.kind && ((p.kind == Witness::Kind::vertex && p.vertex == q.vertex) ||
-                                  (p.kind == Witness::Kind::window && p.halfedge == q.halfedge && p.crossing == q.crossing));
-    };
-    for(std::size_t i = 0; i < terms.size(); ++i)
-      for(std::size_t j = i + 1; j < terms.size(); ) {
-        if(!same_way(terms[i].witness, terms[j].witness)) { ++j; continue; }
-        if(terms[j].witness.value < terms[i].witness.value) terms[i] = terms[j];
-        terms.erase(terms.begin() + j);
-      }
+    keep_one_term_per_way(terms, by_way);
     std::size_t best = 0;
     for(std::size_t i = 1; i < terms.size(); ++i)
       if(field.replaces(terms[i].witness.value, terms[i].witness.zero_step, terms[best].witness)) best = i;
