@@ -83,6 +83,69 @@ TEST(Huge_page_memory, vectors_keep_their_values_across_the_threshold_and_copies
   EXPECT_EQ(v.capacity(), 0u);
 }
 
+// An element that counts its lives, to check that a mapping constructs and
+// destroys exactly the elements it places.
+struct Counted
+{
+  static int alive;
+  int value = 7;
+  Counted() { ++alive; }
+  ~Counted() { --alive; }
+};
+int Counted::alive = 0;
+
+TEST(Huge_page_memory, a_mapping_lays_out_its_arrays_apart_aligned_and_value_initialized)
+{
+  Array_mapping mapping;
+  Mapped_array<unsigned char> bytes;
+  Mapped_array<double> doubles;
+  Mapped_array<Index> indices;
+  Mapped_array<Counted> counted;
+  const std::size_t n = 300000;   // 5.1 MB in all: two whole huge pages, then small ones
+  auto lay_out = [&](auto& place) {
+    place(bytes, n + 3); place(doubles, n); place(indices, 2 * n); place(counted, 5);
+  };
+  mapping.map(lay_out);
+  ASSERT_EQ(bytes.size(), n + 3);
+  ASSERT_EQ(doubles.size(), n);
+  ASSERT_EQ(indices.size(), 2 * n);
+  ASSERT_EQ(counted.size(), 5u);
+  EXPECT_EQ(Counted::alive, 5);
+  for(const Counted& c : counted) EXPECT_EQ(c.value, 7);
+  for(std::size_t i = 0; i < n; ++i) ASSERT_EQ(doubles[i], 0.);
+  for(const Index& i : indices) ASSERT_EQ(i, 0);
+  // Apart, in the order placed, each on a cache line.
+  EXPECT_GE(reinterpret_cast<const char*>(doubles.begin()), reinterpret_cast<const char*>(bytes.end()));
+  EXPECT_GE(reinterpret_cast<const char*>(indices.begin()), reinterpret_cast<const char*>(doubles.end()));
+  EXPECT_GE(reinterpret_cast<const char*>(counted.begin()), reinterpret_cast<const char*>(indices.end()));
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(doubles.begin()) % 64, 0u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(counted.begin()) % 64, 0u);
+  bytes.fill(1); doubles.fill(2.5); indices.fill(-1);
+  EXPECT_EQ(bytes[n + 2], 1);
+  EXPECT_EQ(doubles[n - 1], 2.5);
+  EXPECT_EQ(indices[0], -1);
+#if defined(CGAL_SURFACE_MESH_VTP_GEODESIC_MAPS_HUGE_PAGES)
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(bytes.begin()) % huge_page_size, 0u);
+  const std::size_t placed = (n + 3) + n * sizeof(double) + 2 * n * sizeof(Index) + 5 * sizeof(Counted);
+  EXPECT_GE(mapping.memory_bytes(), placed);
+  EXPECT_LT(mapping.memory_bytes(), placed + 3 * 64 + 4096);   // nothing unused but alignment and the last small page
+#endif
+  // Mapped again (a mesh rebuilt): the new arrays, the old elements destroyed.
+  mapping.map([&](auto& place) { place(bytes, 1); place(doubles, 0); place(indices, 2); place(counted, 2); });
+  EXPECT_EQ(Counted::alive, 2);
+  EXPECT_EQ(bytes.size(), 1u);
+  EXPECT_EQ(doubles.size(), 0u);
+  EXPECT_EQ(bytes[0], 0);
+  EXPECT_EQ(indices[1], 0);
+  {
+    Array_mapping empty;
+    empty.map([&](auto& place) { place(doubles, 0); });
+    EXPECT_EQ(empty.memory_bytes(), 0u);
+  }
+  mapping.map([&](auto&) {});
+  EXPECT_EQ(Counted::alive, 0);
+}
+
 TEST(Huge_page_memory, recorded_windows_span_blocks)
 {
   Recorded_windows<double> recorded;

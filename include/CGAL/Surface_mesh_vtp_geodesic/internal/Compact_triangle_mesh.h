@@ -54,15 +54,18 @@ struct Compact_triangle_mesh
   FT length_scale = FT(1);
   FT length_unit = FT(1);
 
-  // Per halfedge (the arrays of a large mesh in huge pages, see Huge_page_memory.h).
-  Huge_page_vector<Index> origin;     // vertex at the start of the halfedge
-  Huge_page_vector<Index> opposite_halfedge;   // null_index on the border
-  Huge_page_vector<FT> length;        // |AB|, identical on both sides of an edge
-  Huge_page_vector<FT> apex_x;        // opposite vertex C in the frame of AB:
-  Huge_page_vector<FT> apex_y;        // A = (0,0), B = (length,0), apex_y >= 0
+  // The per-halfedge and per-vertex arrays below, in one mapping of huge pages (see Huge_page_memory.h).
+  Array_mapping arrays;
+
+  // Per halfedge.
+  Mapped_array<Index> origin;     // vertex at the start of the halfedge
+  Mapped_array<Index> opposite_halfedge;   // null_index on the border
+  Mapped_array<FT> length;        // |AB|, identical on both sides of an edge
+  Mapped_array<FT> apex_x;        // opposite vertex C in the frame of AB:
+  Mapped_array<FT> apex_y;        // A = (0,0), B = (length,0), apex_y >= 0
   // Where windows on the halfedge measure from (see frame()): 0 at its
   // origin, 1 at its end.
-  Huge_page_vector<unsigned char> anchored_at_end;
+  Mapped_array<unsigned char> anchored_at_end;
 
   /*
     The frame windows on halfedge h (from A to B, apex C) are given in: x
@@ -141,9 +144,9 @@ struct Compact_triangle_mesh
   }
 
   // Per vertex: the halfedges leaving it (one per incident face corner).
-  Huge_page_vector<Index> corner_begin;
-  Huge_page_vector<Index> corners;
-  std::vector<unsigned char> is_pseudo_source;   // border, saddle, non-manifold, zero-area face
+  Mapped_array<Index> corner_begin;
+  Mapped_array<Index> corners;
+  Mapped_array<unsigned char> is_pseudo_source;   // border, saddle, non-manifold, zero-area face
 
   // A vertex of a zero-area face can lie inside an edge of a face across
   // it (a flap glued on an edge, a T-junction closed by a sliver): paths
@@ -208,12 +211,20 @@ struct Compact_triangle_mesh
     number_of_faces = 0;
     for(face_descriptor fd : faces(tm)) { (void)fd; ++number_of_faces; }
     const std::size_t nh = 3 * number_of_faces;
-    origin.assign(nh, null_index);
-    opposite_halfedge.assign(nh, null_index);
+    arrays.map([&](auto& place) {
+      place(origin, nh); place(opposite_halfedge, nh);
+      place(length, nh); place(apex_x, nh); place(apex_y, nh); place(anchored_at_end, nh);
+      place(corner_begin, nv + 1); place(corners, nh); place(is_pseudo_source, nv);
+    });
+    // In the order of faces(tm) until renumbered, in a mapping of their own
+    // (given back at the end: freed to the heap, they would stay resident).
+    Array_mapping scratch;
+    Mapped_array<Index> given_origin, given_opposite;
+    Mapped_array<halfedge_descriptor> first_halfedge;
+    scratch.map([&](auto& place) { place(given_origin, nh); place(given_opposite, nh); place(first_halfedge, number_of_faces); });
+    given_opposite.fill(null_index);
 
     Descriptor_indices<TriangleMesh, halfedge_descriptor> hid(tm, halfedges(tm));
-    Huge_page_vector<halfedge_descriptor> first_halfedge;
-    first_halfedge.reserve(number_of_faces);
 
     Index f = 0;
     for(face_descriptor fd : faces(tm)) {
@@ -223,12 +234,12 @@ struct Compact_triangle_mesh
         if(k == 3)
           throw std::invalid_argument("Surface_mesh_vtp_geodesic: the mesh has a face that is not a triangle");
         hid.set(h, 3 * f + k);
-        origin[3 * f + k] = vertex_index(source(h, tm));
+        given_origin[3 * f + k] = vertex_index(source(h, tm));
         ++k;
       }
       if(k != 3)
         throw std::invalid_argument("Surface_mesh_vtp_geodesic: the mesh has a face that is not a triangle");
-      first_halfedge.push_back(h0);
+      first_halfedge[f] = h0;
       ++f;
     }
 
@@ -236,13 +247,10 @@ struct Compact_triangle_mesh
       halfedge_descriptor h = first_halfedge[fi];
       for(int k = 0; k < 3; ++k, h = next(h, tm)) {
         halfedge_descriptor o = opposite(h, tm);
-        if(!is_border(o, tm)) opposite_halfedge[3 * fi + k] = hid.find(o);
+        if(!is_border(o, tm)) given_opposite[3 * fi + k] = hid.find(o);
       }
     }
-    Numbering numbering = renumber_for_locality();
-    length.assign(nh, FT(0));
-    apex_x.assign(nh, FT(0));
-    apex_y.assign(nh, FT(0));
+    Numbering numbering = renumber_for_locality(given_origin, given_opposite);
 
     choose_scale(tm, first_halfedge, vpm);
     typename Traits::Compute_triangle_layout_2 layout = traits.compute_triangle_layout_2_object();
@@ -276,9 +284,7 @@ struct Compact_triangle_mesh
 
   std::size_t memory_bytes() const
   {
-    return (origin.capacity() + opposite_halfedge.capacity() + corner_begin.capacity() + corners.capacity()) * sizeof(Index) +
-           (length.capacity() + apex_x.capacity() + apex_y.capacity()) * sizeof(FT) + anchored_at_end.capacity() +
-           is_pseudo_source.capacity() + component_begin.capacity() * sizeof(Index) +
+    return arrays.memory_bytes() + component_begin.capacity() * sizeof(Index) +
            component_interior_edges.capacity() * sizeof(std::size_t);
   }
 
@@ -290,9 +296,10 @@ private:
   // in file order they can lie far apart in the per-face and per-halfedge
   // arrays (the faces around a vertex of bunny00.off span a median of 45K
   // face indices), in this order they are close.  Only the numbering
-  // changes: every face keeps its halfedges.  It renumbers `origin` and
-  // `opposite_halfedge`, the only halfedge arrays filled at this point.
-  Numbering renumber_for_locality()
+  // changes: every face keeps its halfedges.  It fills `origin` and
+  // `opposite_halfedge` from those `given` in the order of the input faces.
+  template <class Array>
+  Numbering renumber_for_locality(const Array& given_origin, const Array& given_opposite)
   {
     const Index nf = static_cast<Index>(number_of_faces);
     Numbering numbering;
@@ -307,7 +314,7 @@ private:
       order.push_back(seed);
       for(std::size_t q = order.size() - 1; q < order.size(); ++q)
         for(Index h = 3 * order[q]; h < 3 * order[q] + 3; ++h) {
-          const Index o = opposite_halfedge[h];
+          const Index o = given_opposite[h];
           if(o == null_index || new_face[face_of(o)] != null_index) continue;
           new_face[face_of(o)] = static_cast<Index>(order.size());
           order.push_back(face_of(o));
@@ -318,17 +325,15 @@ private:
     Index next_vertex = 0;
     for(Index f : order)
       for(Index h = 3 * f; h < 3 * f + 3; ++h)
-        if(new_vertex[origin[h]] == null_index) new_vertex[origin[h]] = next_vertex++;
+        if(new_vertex[given_origin[h]] == null_index) new_vertex[given_origin[h]] = next_vertex++;
     for(Index& v : new_vertex)
       if(v == null_index) v = next_vertex++;   // on no face
 
     auto new_halfedge = [&](Index h) { return 3 * new_face[face_of(h)] + h % 3; };
-    Huge_page_vector<Index> given(origin.size());
-    for(Index h = 0; h < static_cast<Index>(given.size()); ++h) given[new_halfedge(h)] = new_vertex[origin[h]];
-    origin.swap(given);
-    for(Index h = 0; h < static_cast<Index>(given.size()); ++h)
-      given[new_halfedge(h)] = opposite_halfedge[h] == null_index ? null_index : new_halfedge(opposite_halfedge[h]);
-    opposite_halfedge.swap(given);
+    for(Index h = 0; h < static_cast<Index>(given_origin.size()); ++h) {
+      origin[new_halfedge(h)] = new_vertex[given_origin[h]];
+      opposite_halfedge[new_halfedge(h)] = given_opposite[h] == null_index ? null_index : new_halfedge(given_opposite[h]);
+    }
     component_interior_edges.assign(component_begin.size(), 0);
     for(std::size_t k = 0; k < component_begin.size(); ++k) {
       const Index end = k + 1 < component_begin.size() ? component_begin[k + 1] : nf;
@@ -388,10 +393,9 @@ private:
 
   void build_vertex_corners()
   {
-    corner_begin.assign(number_of_vertices + 1, 0);
+    corner_begin.fill(0);
     for(Index v : origin) ++corner_begin[v + 1];
     for(std::size_t v = 0; v < number_of_vertices; ++v) corner_begin[v + 1] += corner_begin[v];
-    corners.assign(origin.size(), null_index);
     std::vector<Index> fill(corner_begin.begin(), corner_begin.end() - 1);
     for(Index h = 0; h < static_cast<Index>(origin.size()); ++h) corners[fill[origin[h]]++] = h;
   }
@@ -410,7 +414,6 @@ private:
       for(int k = 0; k < 3; ++k)
         for(const FT& l : { length[3 * f + k], length[3 * f + (k + 2) % 3] })
           if(l > FT(0) && l < shortest[origin[3 * f + k]]) shortest[origin[3 * f + k]] = l;
-    anchored_at_end.assign(origin.size(), 0);
     for(Index f = 0; f < nf; ++f)
       for(int k = 0; k < 3; ++k) {
         const Index h = 3 * f + k;
@@ -441,7 +444,6 @@ private:
   template <class Traits>
   void classify_vertices(const Traits& traits)
   {
-    is_pseudo_source.assign(number_of_vertices, 0);
     const double proximity = traits.relative_vertex_proximity_tolerance();
     const double narrowest_corner = 6.283185307179586476925286766559 * traits.relative_saddle_angle_tolerance();
     Huge_page_vector<unsigned char> seen(origin.size(), 0);

@@ -35,19 +35,25 @@ namespace internal {
 template <class FT>
 struct Propagation_state
 {
+  // The per-vertex and per-face arrays below and the wavefront's per-halfedge
+  // ones, in one mapping of huge pages (see Huge_page_memory.h), kept for the
+  // next propagation on a mesh of the same size.
+  Array_mapping arrays;
+  std::size_t mapped_vertices = 0, mapped_halfedges = 0;
+
   // Per vertex.
-  Huge_page_vector<unsigned char> popped;
+  Mapped_array<unsigned char> popped;
   // Vertices that emit windows besides the mesh's pseudo-sources: the
   // vertex sources, and the corners a point source is too close to for the
   // directions of its rays through them to be accurate.
-  Huge_page_vector<unsigned char> emits;
-  Huge_page_vector<FT> emitted_sigma;         // the distance a vertex last emitted windows at
-  Huge_page_vector<unsigned char> is_target;
+  Mapped_array<unsigned char> emits;
+  Mapped_array<FT> emitted_sigma;         // the distance a vertex last emitted windows at
+  Mapped_array<unsigned char> is_target;
   std::size_t targets_left = 0;          // stop vertices not popped yet
 
   // Per face: the pop that added the face to the traversed area, 0 while it
   // is not in it (pops count from 1).
-  Huge_page_vector<std::uint32_t> visit_epoch;
+  Mapped_array<std::uint32_t> visit_epoch;
   std::uint32_t epoch = 1;
   bool is_visited(Index f) const { return visit_epoch[f] != 0; }
   bool secondary = false;                // propagating inside the area rather than across the new faces
@@ -66,13 +72,24 @@ struct Propagation_state
   void reset(std::size_t number_of_vertices, std::size_t number_of_halfedges, bool one_angle_one_split,
              bool edge_trimming, bool with_errors)
   {
-    popped.assign(number_of_vertices, 0);
-    emits.assign(number_of_vertices, 0);
-    emitted_sigma.assign(number_of_vertices, internal::infinity<FT>());
-    visit_epoch.assign(number_of_halfedges / 3, 0);
+    if(mapped_vertices != number_of_vertices || mapped_halfedges != number_of_halfedges) {
+      arrays.map([&](auto& place) {
+        place(popped, number_of_vertices); place(emits, number_of_vertices);
+        place(emitted_sigma, number_of_vertices); place(is_target, number_of_vertices);
+        place(visit_epoch, number_of_halfedges / 3);
+        wavefront.place_arrays(place, number_of_halfedges);
+      });
+      mapped_vertices = number_of_vertices;
+      mapped_halfedges = number_of_halfedges;
+    }
+    popped.fill(0);
+    emits.fill(0);
+    emitted_sigma.fill(internal::infinity<FT>());
+    is_target.fill(0);
+    visit_epoch.fill(0);
     epoch = 1;
     secondary = false;
-    wavefront.reset(number_of_halfedges);
+    wavefront.reset();
     arena.clear();
     lineages.reset(with_errors);
     geodesic_update.clear();
@@ -80,19 +97,15 @@ struct Propagation_state
     if(one_angle_one_split) occupants.assign(number_of_halfedges, Apex_occupant<FT>());
     along_line.clear();
     if(edge_trimming) edge_windows.reset(number_of_halfedges);
-    is_target.assign(number_of_vertices, 0);
     targets_left = 0;
   }
 
   // Bytes held between propagations (the vectors keep their capacity).
   std::size_t memory_bytes() const
   {
-    const std::size_t per_vertex = popped.capacity() + emits.capacity() + is_target.capacity() +
-                                   emitted_sigma.capacity() * sizeof(FT);
-    const std::size_t per_face = visit_epoch.capacity() * sizeof(std::uint32_t);
     std::size_t per_edge = occupants.capacity() * sizeof(Apex_occupant<FT>) + edge_windows.memory_bytes();
     for(const auto& e : along_line) per_edge += sizeof(e) + e.second.capacity() * sizeof(Window<FT>);
-    return per_vertex + per_face + wavefront.memory_bytes() + per_edge + arena.memory_bytes() + lineages.memory_bytes();
+    return arrays.memory_bytes() + wavefront.memory_bytes() + per_edge + arena.memory_bytes() + lineages.memory_bytes();
   }
 };
 

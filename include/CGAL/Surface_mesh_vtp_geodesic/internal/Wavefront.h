@@ -34,11 +34,19 @@ template <class FT>
 class Wavefront
 {
 public:
-  void reset(std::size_t number_of_halfedges)
+  // Its per-halfedge arrays, laid out by the owner's Array_mapping (see Huge_page_memory.h).
+  template <class Place>
+  void place_arrays(Place& place, std::size_t number_of_halfedges)
   {
-    m_waiting.assign(number_of_halfedges, Window_list());
+    place(m_waiting, number_of_halfedges);
+    place(m_is_listed, number_of_halfedges);
+  }
+
+  void reset()
+  {
+    m_waiting.fill(Window_list());
     m_waiting_lists = 0;
-    m_is_listed.assign(number_of_halfedges, 0);
+    m_is_listed.fill(0);
     m_listed.clear();
     m_vertices = Queue();
     m_faces = Queue();
@@ -120,7 +128,7 @@ public:
 
   std::size_t memory_bytes() const
   {
-    return m_waiting.capacity() * sizeof(Window_list) + m_is_listed.capacity() + m_listed.capacity() * sizeof(Index);
+    return m_listed.capacity() * sizeof(Index);   // and its arrays in the owner's mapping
   }
 
 private:
@@ -140,9 +148,9 @@ private:
     return false;
   }
 
-  Huge_page_vector<Window_list> m_waiting;   // per halfedge
+  Mapped_array<Window_list> m_waiting;   // per halfedge
   std::size_t m_waiting_lists = 0;
-  Huge_page_vector<unsigned char> m_is_listed;   // per halfedge: in m_listed
+  Mapped_array<unsigned char> m_is_listed;   // per halfedge: in m_listed
   std::vector<Index> m_listed;              // a superset of the halfedges where a list waits
   Queue m_vertices;   // vertex-sorted: tentative distances; face-sorted: only for lower_bound
   Queue m_faces;      // face-sorted: the distance to the apex through the windows that wait in front
