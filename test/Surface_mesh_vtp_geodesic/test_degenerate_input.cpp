@@ -420,7 +420,13 @@ TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_
 // 1.6e-10 off) had the root placed by rounding on the window's own foot,
 // its source 4e-11 below the edge: every direction near the perpendicular
 // crosses within an ulp of the foot, and the cut took those beyond it.  A
-// cut beside a window's foot now stops the tie width short of it.
+// cut beside a window's foot now stops the tie width short of it.  On the
+// last square (trimming and mmp rules; 4.0e-9 too far at vertices 7 and 11
+// from vertex 24) two sources lay on an edge's line, one reached from the
+// other along it: their windows tie all along beyond both, rounding put the
+// root 2e-10 past the second one's foot, and the cut took that window's
+// fan.  A cut past a window's foot where it does not lose at the foot now
+// stops the tie width short of it too.
 TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
 {
   namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
@@ -428,7 +434,8 @@ TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
                            "tilted_square_with_a_source_beside_a_copy_fuzzed.off", "tilted_square_trimmed_by_mmp_fuzzed.off",
                            "tilted_square_with_a_tie_band_lost_by_trimming_fuzzed.off",
                            "tilted_square_with_two_copies_of_a_pseudo_source_fuzzed.off",
-                           "tilted_square_cut_at_a_pseudo_source_foot_fuzzed.off" }) {
+                           "tilted_square_cut_at_a_pseudo_source_foot_fuzzed.off",
+                           "tilted_square_with_sources_tied_along_a_line_fuzzed.off" }) {
     expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
     expect_straight_line_from_every_vertex<R::Mmp_trimming>(name);
     expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);

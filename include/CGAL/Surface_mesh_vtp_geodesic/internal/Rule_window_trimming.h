@@ -113,12 +113,18 @@ bool trim_where_longer(Window<FT>& v, const Window<FT>& u, const FT& l, const FT
   // source near the edge's line, the directions around the perpendicular
   // all cross within an ulp of the foot, and a root placed on the foot by
   // rounding would take those on its far side (found by fuzz_flat_slivers).
+  // So does a cut past the foot where v does not lose at the foot: two
+  // sources on the edge's line, one reached from the other along it, tie
+  // all along beyond both, and rounding places the root anywhere there.
+  const bool keeps_its_foot = v.px >= v.b0 && v.px <= v.b1 && !loses_at(v.px);
   if(first > 0) {
-    const FT c = CGAL::abs(cuts[first] - v.px) <= shift ? (std::max)(v.b0, v.px - shift) : cuts[first];
+    const bool beside = CGAL::abs(cuts[first] - v.px) <= shift || (keeps_its_foot && cuts[first] > v.px);
+    const FT c = beside ? (std::max)(v.b0, v.px - shift) : cuts[first];
     if(c > v.b0) { v.b0 = c; v.d0 = distance_to_source(v, v.b0); v.exact0 = false; }
   }
   if(last < n) {
-    const FT c = CGAL::abs(cuts[last + 1] - v.px) <= shift ? (std::min)(v.b1, v.px + shift) : cuts[last + 1];
+    const bool beside = CGAL::abs(cuts[last + 1] - v.px) <= shift || (keeps_its_foot && cuts[last + 1] < v.px);
+    const FT c = beside ? (std::min)(v.b1, v.px + shift) : cuts[last + 1];
     if(c < v.b1) { v.b1 = c; v.d1 = distance_to_source(v, v.b1); v.exact1 = false; }
   }
   return false;
