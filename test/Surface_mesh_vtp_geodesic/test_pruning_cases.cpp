@@ -118,8 +118,9 @@ TEST(Huge_page_memory, a_mapping_lays_out_its_arrays_apart_aligned_and_value_ini
   EXPECT_GE(reinterpret_cast<const char*>(doubles.begin()), reinterpret_cast<const char*>(bytes.end()));
   EXPECT_GE(reinterpret_cast<const char*>(indices.begin()), reinterpret_cast<const char*>(doubles.end()));
   EXPECT_GE(reinterpret_cast<const char*>(counted.begin()), reinterpret_cast<const char*>(indices.end()));
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(doubles.begin()) % 64, 0u);
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(counted.begin()) % 64, 0u);
+  const char* start = reinterpret_cast<const char*>(bytes.begin());
+  EXPECT_EQ((reinterpret_cast<const char*>(doubles.begin()) - start) % 64, 0);
+  EXPECT_EQ((reinterpret_cast<const char*>(counted.begin()) - start) % 64, 0);
   bytes.fill(1); doubles.fill(2.5); indices.fill(-1);
   EXPECT_EQ(bytes[n + 2], 1);
   EXPECT_EQ(doubles[n - 1], 2.5);

@@ -248,7 +248,7 @@ public:
   std::size_t memory_bytes() const { return m_memory.memory_bytes(); }
 
 private:
-  static constexpr std::size_t alignment = 64;   // a cache line
+  static constexpr std::size_t alignment = 64;   // each array on a cache line of its own, from the mapping's start
   static std::size_t aligned(std::size_t bytes) { return (bytes + alignment - 1) / alignment * alignment; }
 
   struct Measure
@@ -265,7 +265,8 @@ private:
     template <class T>
     void operator()(Mapped_array<T>& array, std::size_t n)
     {
-      static_assert(alignof(T) <= alignment, "Array_mapping: over-aligned element type");
+      // (The mapping is 2 MiB aligned, operator new's fallback only to max_align_t.)
+      static_assert(alignof(T) <= alignof(std::max_align_t), "Array_mapping: over-aligned element type");
       bytes = aligned(bytes);
       T* data = reinterpret_cast<T*>(mapping->m_memory.data() + bytes);
       std::uninitialized_value_construct_n(data, n);
