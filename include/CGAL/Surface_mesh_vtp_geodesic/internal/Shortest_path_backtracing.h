@@ -68,9 +68,10 @@ void keep_one_term_per_way(std::vector<Term>& terms, std::vector<std::size_t>& o
   typedef typename std::remove_reference<decltype(terms[0].witness)>::type Witness;
   const auto way = [&terms](std::size_t i) {
     const Witness& w = terms[i].witness;
-    // Only vertices and crossings are ways shared: any other term is its own.
+    // Only vertices and crossings are ways shared: any other term (and a
+    // crossing that is not a number, which must not reach the sort) is its own.
     if(w.kind == Witness::Kind::vertex) return std::make_tuple(0, std::size_t(w.vertex), decltype(w.crossing)(0));
-    if(w.kind == Witness::Kind::window) return std::make_tuple(1, std::size_t(w.halfedge), w.crossing);
+    if(w.kind == Witness::Kind::window && w.crossing == w.crossing) return std::make_tuple(1, std::size_t(w.halfedge), w.crossing);
     return std::make_tuple(2, i, decltype(w.crossing)(0));
   };
   order.resize(terms.size());
