@@ -426,7 +426,15 @@ TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_
 // other along it: their windows tie all along beyond both, rounding put the
 // root 2e-10 past the second one's foot, and the cut took that window's
 // fan.  A cut past a window's foot where it does not lose at the foot now
-// stops the tie width short of it too.
+// stops the tie width short of it too.  On the last square (both trimming
+// rule sets; vertex 22 from vertex 28 2.4e-9 relative too far) the source
+// lies 1.8e-13 from vertex 11, on a diagonal of slivers 1e-17 from 11: the
+// source's windows, unfolded on either side of 11, disagree by 9 ulps there,
+// a fan of 2.8e-3 rad lost between them, which 11, emitting beside the
+// source, carries on.  Trimming cut 11's windows where the source's were
+// shorter, by 2e-13.  Windows whose sources are one point to the engine
+// (within the vertex proximity tolerance of the edge's length, one reached
+// from the other) no longer trim each other.
 TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
 {
   namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
@@ -435,7 +443,8 @@ TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
                            "tilted_square_with_a_tie_band_lost_by_trimming_fuzzed.off",
                            "tilted_square_with_two_copies_of_a_pseudo_source_fuzzed.off",
                            "tilted_square_cut_at_a_pseudo_source_foot_fuzzed.off",
-                           "tilted_square_with_sources_tied_along_a_line_fuzzed.off" }) {
+                           "tilted_square_with_sources_tied_along_a_line_fuzzed.off",
+                           "tilted_square_with_a_vertex_beside_the_source_trimmed_fuzzed.off" }) {
     expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
     expect_straight_line_from_every_vertex<R::Mmp_trimming>(name);
     expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);

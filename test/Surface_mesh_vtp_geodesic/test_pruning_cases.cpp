@@ -28,6 +28,7 @@ typedef Window<double> W;
 
 const Distance_margin<double> margin(1e-11);
 const double inf = std::numeric_limits<double>::infinity();
+const double one_point = 1e-7;   // sources closer are one point: the vertex proximity tolerance on a unit edge
 
 // A window over [b0, b1] from the source (px, py) at distance sigma, its rays
 // entering the last face between boundary keys k0 and k1 (exact: the end rays' keys are k0 and k1).
@@ -348,7 +349,7 @@ TEST(Window_trimming, crossing_windows_are_cut_at_their_tie)
 {
   W a = window(0, 1, 0, -1, 0, 0, 1);   // from below 0 and below 1, tied at x = 0.5
   W b = window(0, 1, 1, -1, 0, 0, 1);
-  EXPECT_EQ(trim_window_pair(a, b, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(trim_window_pair(a, b, margin, one_point), Pair_outcome::keep_both);
   EXPECT_NEAR(a.b1, 0.5, 1e-9);
   EXPECT_NEAR(b.b0, 0.5, 1e-9);
   EXPECT_GE(a.b1, b.b0);   // the band where rounding could decide stays covered twice
@@ -366,7 +367,7 @@ TEST(Window_trimming, equal_sigmas_are_cut_at_the_bisector)
   W k = window(0.051921180136048933, 0.11163490070179664, 0.12716526004192585, -0.020690011564292607, 0, 0, 1);
   W c = window(0, 0.083619852418748725, 0.12553052755596467, -0.024564666007673906, 0, 0, 1);
   const W k0 = k, c0 = c;
-  EXPECT_EQ(trim_window_pair(k, c, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(trim_window_pair(k, c, margin, one_point), Pair_outcome::keep_both);
   // The windows meet where the bisector of their sources crosses the edge.
   const double tie = c.b1;
   EXPECT_NEAR(k.b0, tie, 1e-9);
@@ -379,9 +380,31 @@ TEST(Window_trimming, a_window_longer_over_its_whole_interval_is_removed)
 {
   W a = window(0, 1, 0.5, -1, 0, 0, 1);
   W b = window(0.2, 0.8, 0.5, -1, 0.1, 0, 1);   // the same source, 0.1 farther
-  EXPECT_EQ(trim_window_pair(a, b, margin), Pair_outcome::second_removed);
+  EXPECT_EQ(trim_window_pair(a, b, margin, one_point), Pair_outcome::second_removed);
   W c = window(0.2, 0.8, 0.5, -1, 0.1, 0, 1);
-  EXPECT_EQ(trim_window_pair(c, a, margin), Pair_outcome::first_removed);
+  EXPECT_EQ(trim_window_pair(c, a, margin, one_point), Pair_outcome::first_removed);
+}
+
+// A vertex beside the source, within the proximity tolerance, emits to
+// carry on the rays that rounding splits between the two: their windows
+// are one point, and neither cuts the other, though the source's window is
+// shorter everywhere.  Farther apart, or with a sigma higher than the
+// distance from the source, the longer window is cut as any other.
+TEST(Window_trimming, a_vertex_beside_the_source_is_not_cut_by_it)
+{
+  const double d = 5e-8;   // the vertex is 5e-8 beside the source, reached from it
+  W source = window(0, 1, 0.5, -1, 0, 0, 1);
+  W vertex = window(0, 1, 0.5 + d, -1, d, 0, 1);   // longer everywhere, by 2.7e-8 at least
+  EXPECT_EQ(trim_window_pair(source, vertex, margin, one_point), Pair_outcome::keep_both);
+  EXPECT_EQ(vertex.b0, 0.);
+  EXPECT_EQ(vertex.b1, 1.);
+  EXPECT_EQ(source.b0, 0.);
+  EXPECT_EQ(source.b1, 1.);
+
+  W farther = window(0, 1, 0.5 + 4 * d, -1, 4 * d, 0, 1);
+  EXPECT_EQ(trim_window_pair(source, farther, margin, one_point), Pair_outcome::second_removed);
+  W later = window(0, 1, 0.5 + d, -1, 3 * d, 0, 1);   // the same point, by a path longer than from the source
+  EXPECT_EQ(trim_window_pair(source, later, margin, one_point), Pair_outcome::second_removed);
 }
 
 // The tie equation has two roots here: the near window wins in the middle.
@@ -391,7 +414,7 @@ TEST(Window_trimming, two_ties_cut_only_the_inner_window)
 {
   W outer = window(0, 1, 0.5, -1, 0, 0, 1);
   W inner = window(0.2, 0.8, 0.5, -0.2, 0.75, 0, 1);
-  EXPECT_EQ(trim_window_pair(outer, inner, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(trim_window_pair(outer, inner, margin, one_point), Pair_outcome::keep_both);
   EXPECT_EQ(outer.b0, 0.);
   EXPECT_EQ(outer.b1, 1.);
   // Ties where sqrt(u^2 + 1) = 0.75 + sqrt(u^2 + 0.04), u = x - 0.5: sqrt(u^2 + 0.04) = 0.265.
@@ -412,14 +435,14 @@ TEST(Edge_windows, a_waiting_window_shrinks_where_a_new_one_is_shorter)
   std::size_t trimmed = 0;
   Window_list list;
   W waiting = window(0, 1, 0, -1, 0, 0, 1);   // from below 0, on halfedge 0
-  ASSERT_TRUE(edges.trim(waiting, 0, 1, 1., arena, margin, trimmed));
+  ASSERT_TRUE(edges.trim(waiting, 0, 1, 1., arena, margin, one_point, trimmed));
   arena.push_back(list, waiting);
   const Index w = list.tail;
   edges.add(w, arena[w], 0, 1, 1.);
 
   // From below 1, on the same side: the two tie at x = 0.5.
   W right = window(0, 1, 1, -1, 0, 0, 1);
-  EXPECT_TRUE(edges.trim(right, 0, 1, 1., arena, margin, trimmed));
+  EXPECT_TRUE(edges.trim(right, 0, 1, 1., arena, margin, one_point, trimmed));
   EXPECT_NEAR(arena[w].b1, 0.5, 1e-9);
   EXPECT_NEAR(arena[w].d1, std::sqrt(1.25), 1e-9);
   EXPECT_FALSE(arena[w].exact1);
@@ -430,7 +453,7 @@ TEST(Edge_windows, a_waiting_window_shrinks_where_a_new_one_is_shorter)
   // From the other side (halfedge 1, where x' = 1 - x): a source 0.1 from the
   // edge at x = 0.2, nearer than the waiting window on all of [0, 0.5].
   W other = window(0, 1, 0.8, -0.1, 0, 0, 1);
-  EXPECT_TRUE(edges.trim(other, 1, 0, 1., arena, margin, trimmed));
+  EXPECT_TRUE(edges.trim(other, 1, 0, 1., arena, margin, one_point, trimmed));
   EXPECT_TRUE(edges.is_removed(w));
   EXPECT_EQ(edges.after_propagation(w), Edge_windows<double>::Fate::release);
   EXPECT_GT(trimmed, 2u);
@@ -446,7 +469,7 @@ TEST(Edge_windows, a_propagated_window_still_trims_and_is_trimmed)
   std::size_t trimmed = 0;
   Window_list list;
   W first = window(0, 1, 0.5, -0.1, 0, 0, 1);
-  ASSERT_TRUE(edges.trim(first, 0, 1, 1., arena, margin, trimmed));
+  ASSERT_TRUE(edges.trim(first, 0, 1, 1., arena, margin, one_point, trimmed));
   arena.push_back(list, first);
   const Index w = list.tail;
   edges.add(w, arena[w], 0, 1, 1.);
@@ -454,11 +477,11 @@ TEST(Edge_windows, a_propagated_window_still_trims_and_is_trimmed)
 
   // Farther everywhere: removed by the propagated window.
   W late = window(0.2, 0.8, 0.5, -0.1, 0.1, 0, 1);
-  EXPECT_FALSE(edges.trim(late, 0, 1, 1., arena, margin, trimmed));
+  EXPECT_FALSE(edges.trim(late, 0, 1, 1., arena, margin, one_point, trimmed));
 
   // Nearer on the right end, from the other side: the propagated one is cut.
   W near = window(0, 0.5, 0.1, -0.01, 0, 0, 1);   // above x = 0.9 in the first one's frame
-  EXPECT_TRUE(edges.trim(near, 1, 0, 1., arena, margin, trimmed));
+  EXPECT_TRUE(edges.trim(near, 1, 0, 1., arena, margin, one_point, trimmed));
   // The tie of sqrt((x - 0.5)^2 + 0.01) and sqrt((x - 0.9)^2 + 0.0001).
   EXPECT_NEAR(arena[w].b1, (0.56 - 0.0099) / 0.8, 1e-6);
   EXPECT_EQ(arena[w].b0, 0.);
@@ -476,7 +499,7 @@ TEST(Edge_windows, settled_windows_become_intervals_that_still_cut)
   std::size_t trimmed = 0;
   Window_list list;
   auto hold = [&](W w, Index h) {
-    EXPECT_TRUE(edges.trim(w, h, 1 - h, 1., arena, margin, trimmed));
+    EXPECT_TRUE(edges.trim(w, h, 1 - h, 1., arena, margin, one_point, trimmed));
     arena.push_back(list, w);
     edges.add(list.tail, w, h, 1 - h, 1.);
     return list.tail;
@@ -492,18 +515,18 @@ TEST(Edge_windows, settled_windows_become_intervals_that_still_cut)
 
   // Any later window is at least 0.3 away: the settled [0, 0.4] cuts it there.
   W late = window(0.1, 0.7, 0.4, -0.3, 0, 0, 1);
-  EXPECT_TRUE(edges.trim(late, 0, 1, 1., arena, margin, trimmed));
+  EXPECT_TRUE(edges.trim(late, 0, 1, 1., arena, margin, one_point, trimmed));
   EXPECT_EQ(late.b0, 0.4);
   EXPECT_FALSE(late.exact0);
   W inside = window(0.6, 0.9, 0.5, -0.3, 0, 0, 1);   // from the other side: [0.1, 0.4] in halfedge 0's frame
-  EXPECT_FALSE(edges.trim(inside, 1, 0, 1., arena, margin, trimmed));
+  EXPECT_FALSE(edges.trim(inside, 1, 0, 1., arena, margin, one_point, trimmed));
 }
 
 TEST(Window_trimming, identical_windows_keep_both)
 {
   W a = window(0, 1, 0.3, -1, 0.2, 0, 1);
   W b = window(0.1, 0.9, 0.3 + 1e-15, -1, 0.2, 0, 1);
-  EXPECT_EQ(trim_window_pair(a, b, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(trim_window_pair(a, b, margin, one_point), Pair_outcome::keep_both);
   EXPECT_EQ(b.b0, 0.1);
   EXPECT_EQ(b.b1, 0.9);
 }
@@ -530,7 +553,7 @@ TEST(Window_trimming, the_minimum_distance_is_kept_everywhere)
                   a0.sigma + e * (uniform(generator) - 0.5), 0, 1);
     }
     W a = a0, b = b0;
-    const Pair_outcome o = trim_window_pair(a, b, margin);
+    const Pair_outcome o = trim_window_pair(a, b, margin, one_point);
     const bool a_kept = o != Pair_outcome::first_removed, b_kept = o != Pair_outcome::second_removed;
     if(!a_kept || !b_kept || a.b0 != a0.b0 || a.b1 != a0.b1 || b.b0 != b0.b0 || b.b1 != b0.b1) ++trimmed;
     ASSERT_TRUE(!a_kept || (a.b0 >= a0.b0 && a.b1 <= a0.b1 && a.b0 < a.b1));

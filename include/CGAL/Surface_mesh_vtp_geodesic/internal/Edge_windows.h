@@ -53,14 +53,16 @@ void mirror(Window<FT>& w, const FT& offset)
 // Trims `a` and `b`, windows on the two opposite halfedges of an edge (x
 // is offset - x on the other side), against each other; `a` is mirrored
 // into the frame of `b` for the test, and only the ends the trimming moved
-// are moved back (the others stay bit for bit).
+// are moved back (the others stay bit for bit).  Sources closer than
+// `near` are one point (see are_one_point()).
 template <class FT, class Comparison>
-Pair_outcome trim_opposite_window_pair(Window<FT>& a, Window<FT>& b, const FT& offset, const Comparison& comparison)
+Pair_outcome trim_opposite_window_pair(Window<FT>& a, Window<FT>& b, const FT& offset, const Comparison& comparison,
+                                       const FT& near)
 {
   Window<FT> m = a;
   mirror(m, offset);
   const FT m0 = m.b0, m1 = m.b1;
-  const Pair_outcome o = trim_window_pair(m, b, comparison);
+  const Pair_outcome o = trim_window_pair(m, b, comparison, near);
   if(o != Pair_outcome::keep_both) return o;
   if(m.b1 != m1) { a.b0 = offset - m.b1; a.d0 = distance_to_source(a, a.b0); a.exact0 = false; }
   if(m.b0 != m0) { a.b1 = offset - m.b0; a.d1 = distance_to_source(a, a.b1); a.exact1 = false; }
@@ -89,11 +91,12 @@ public:
 
   // Trims `n`, a window about to go on halfedge h (in the frame of h), and
   // the windows of h's edge against each other.  `opposite` is h's opposite
-  // halfedge (or null_index), and x on it is offset - x on h.  Returns false if
-  // nothing of n is left; `trimmed` counts the windows cut or removed.
+  // halfedge (or null_index), and x on it is offset - x on h.  Sources
+  // closer than `near` are one point (see are_one_point()).  Returns false
+  // if nothing of n is left; `trimmed` counts the windows cut or removed.
   template <class Comparison>
   bool trim(Window& n, Index h, Index opposite, const FT& offset, Window_arena<FT>& arena, const Comparison& comparison,
-            std::size_t& trimmed)
+            const FT& near, std::size_t& trimmed)
   {
     const std::size_t edge = edge_of(h, opposite);
     std::vector<Entry>& kept = m_edges[edge];
@@ -116,8 +119,8 @@ public:
       if(!(kept[i].l < (same_side ? n.b1 : offset - n.b0)) || !(kept[i].r > (same_side ? n.b0 : offset - n.b1))) { ++i; continue; }
       Window& w = arena[kept[i].window];
       const FT b0 = w.b0, b1 = w.b1, n0 = n.b0, n1 = n.b1;
-      const Pair_outcome o = kept[i].halfedge == h ? trim_window_pair(w, n, comparison)
-                                                   : trim_opposite_window_pair(w, n, offset, comparison);
+      const Pair_outcome o = kept[i].halfedge == h ? trim_window_pair(w, n, comparison, near)
+                                                   : trim_opposite_window_pair(w, n, offset, comparison, near);
       if(o == Pair_outcome::second_removed) { ++trimmed; return false; }
       if(n.b0 != n0 || n.b1 != n1) ++trimmed;
       if(o == Pair_outcome::first_removed) {

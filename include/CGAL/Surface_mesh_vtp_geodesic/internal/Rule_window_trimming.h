@@ -130,12 +130,32 @@ bool trim_where_longer(Window<FT>& v, const Window<FT>& u, const FT& l, const FT
   return false;
 }
 
-// Trims two windows on the same edge (in the same frame) against each other.
+// Whether the sources of two windows are one point to the engine: closer
+// than `near`, their sigmas no further apart than they are (one reached
+// from the other), as a vertex that emits beside a source (see
+// Window_propagation::let_an_end_beside_the_source_emit).  The rays that
+// pass between the two are split between their windows by rounding: the
+// source's unfoldings on either side of the vertex disagree by ulps, which
+// turns its directions there by a wide angle (near slivers), and the
+// vertex's windows carry the directions lost in that gap, unless trimmed
+// away where the source's are shorter (found by fuzz_flat_slivers).
 template <class FT, class Comparison>
-Pair_outcome trim_window_pair(Window<FT>& a, Window<FT>& b, const Comparison& comparison)
+bool are_one_point(const Window<FT>& a, const Window<FT>& b, const FT& near, const Comparison& comparison)
+{
+  const FT dx = a.px - b.px, dy = a.py - b.py;
+  const FT squared = dx * dx + dy * dy;
+  if(!(squared <= near * near)) return false;
+  const FT apart = CGAL::abs(a.sigma - b.sigma);
+  return !(apart > CGAL::sqrt(squared) + comparison.tie_width((std::max)(a.sigma, b.sigma)));
+}
+
+// Trims two windows on the same edge (in the same frame) against each
+// other, unless their sources are one point (closer than `near`).
+template <class FT, class Comparison>
+Pair_outcome trim_window_pair(Window<FT>& a, Window<FT>& b, const Comparison& comparison, const FT& near)
 {
   FT l = (std::max)(a.b0, b.b0), r = (std::min)(a.b1, b.b1);
-  if(!(l < r)) return Pair_outcome::keep_both;
+  if(!(l < r) || are_one_point(a, b, near, comparison)) return Pair_outcome::keep_both;
   if(trim_where_longer(b, a, l, r, comparison)) return Pair_outcome::second_removed;
   l = (std::max)(a.b0, b.b0); r = (std::min)(a.b1, b.b1);
   if(!(l < r)) return Pair_outcome::keep_both;

@@ -426,6 +426,12 @@ private:
 
   // The comparison of lengths computed in the frame of an edge `length` long.
   Margin_in_frame margin_in_frame(const FT& length) const { return Margin_in_frame{m_margin, m_rounding * length}; }
+  // The tolerances of the windows compared on the edge of target.
+  void set_frame_tolerances(Index target)
+  {
+    m_frame_tie = m_rounding * m_mesh.length[target];
+    m_frame_one_point = m_relative_proximity_tolerance * m_mesh.length[target];
+  }
 
   // ------------------------------------------------------------------
   // Window list propagation across one face (Rules 1 and 2)
@@ -592,7 +598,7 @@ private:
   // output, A for the right one): exact there in a frame measured from it.
   void begin_output(Index h, const typename Mesh::Frame& fr, bool left, Index target)
   {
-    m_frame_tie = m_rounding * m_mesh.length[target];
+    set_frame_tolerances(target);
     const Index hn = next_halfedge(h), hp = prev_halfedge(h);
     const FT L = m_mesh.length[h];
     const Index va = m_mesh.origin[h], vb = m_mesh.origin[hn], vc = m_mesh.origin[hp];
@@ -798,12 +804,15 @@ private:
   bool survives_trimming(Window& n, Index target)
   {
     std::size_t& trimmed = m_stats->pruned_edge_trimming;
-    const Margin_in_frame margin = margin_in_frame(m_mesh.length[target]);
-    if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, margin, trimmed))
+    const FT L = m_mesh.length[target];
+    const Margin_in_frame margin = margin_in_frame(L);
+    const FT one_point = m_relative_proximity_tolerance * L;
+    if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, margin,
+                                  one_point, trimmed))
       return false;
     for(std::size_t k = 0; k < m_output.size();) {
       const FT b0 = m_output[k].b0, b1 = m_output[k].b1, n0 = n.b0, n1 = n.b1;
-      const Pair_outcome o = trim_window_pair(m_output[k], n, margin);
+      const Pair_outcome o = trim_window_pair(m_output[k], n, margin, one_point);
       if(o == Pair_outcome::second_removed) { ++trimmed; return false; }
       if(n.b0 != n0 || n.b1 != n1) ++trimmed;
       if(o == Pair_outcome::first_removed) { ++trimmed; m_output.erase(m_output.begin() + k); continue; }
@@ -848,7 +857,7 @@ private:
     if(!Rules::pairwise_trimming || c != Pair_outcome::keep_both || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
       return c;
     const FT a0 = a.b0, a1 = a.b1, b0 = b.b0, b1 = b.b1;
-    const Pair_outcome o = trim_window_pair(a, b, margin);
+    const Pair_outcome o = trim_window_pair(a, b, margin, m_frame_one_point);
     if(o != Pair_outcome::keep_both || a.b0 != a0 || a.b1 != a1 || b.b0 != b0 || b.b1 != b1) ++m_stats->pruned_edge_trimming;
     return o;
   }
@@ -883,7 +892,7 @@ private:
 
   void deliver(Index target, Side side)
   {
-    m_frame_tie = m_rounding * m_mesh.length[target];
+    set_frame_tolerances(target);
     if(m_output.empty()) return;
     Window_list incoming;
     for(const Window& w : m_output) {
@@ -1003,7 +1012,11 @@ private:
   const FT m_relative_length_tolerance;
   const FT m_relative_proximity_tolerance;
   const FT m_rounding;   // 8 ulps of FT, relative
-  FT m_frame_tie = FT(0); // absolute, for the lengths compared now: m_rounding times the length of their edge
+  // Absolute, for the windows compared now, from the length of their edge:
+  // ties (m_rounding times it) and sources that are one point (see
+  // are_one_point(); the vertex proximity tolerance times it).
+  FT m_frame_tie = FT(0);
+  FT m_frame_one_point = FT(0);
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
 
   // The request and result of the propagation under way.
