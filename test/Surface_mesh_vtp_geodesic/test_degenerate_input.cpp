@@ -1107,4 +1107,91 @@ TEST(Scale, non_finite_coordinates_are_refused)
   EXPECT_THROW(Geodesic g(s.mesh()), std::invalid_argument);
 }
 
+// A Surface_mesh with removed elements not yet collected: its index ranges
+// have holes, beyond num_vertices() and num_faces().  The fields are those
+// of its collected copy, at every vertex and at points of the faces beside
+// the holes, paths included; removed descriptors are refused, with
+// std::invalid_argument, as sources and as queries (ASan builds check that
+// nothing is read or written out of bounds).
+TEST(Removed_elements, a_mesh_gives_the_distances_of_its_collected_copy)
+{
+  const std::shared_ptr<const Mesh> elephant = cached_cgal_mesh("elephant.off");
+  ASSERT_TRUE(elephant);
+  Mesh m = *elephant;
+  Mesh::Property_map<vertex_descriptor, int> given = m.add_property_map<vertex_descriptor, int>("v:given", -1).first;
+  for(vertex_descriptor v : vertices(m)) given[v] = int(v);
+  // A hole round vertex 100 (its faces and the vertex itself go) and two faces elsewhere.
+  const vertex_descriptor hole(100);
+  std::vector<Mesh::Face_index> gone;
+  for(Mesh::Face_index f : CGAL::faces_around_target(m.halfedge(hole), m))
+    if(f != Mesh::null_face()) gone.push_back(f);
+  for(Mesh::Face_index f : {Mesh::Face_index(500), Mesh::Face_index(1000)})
+    if(std::find(gone.begin(), gone.end(), f) == gone.end()) gone.push_back(f);
+  std::vector<Mesh::Face_index> beside;   // faces next to the removed ones
+  for(Mesh::Face_index f : gone)
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+      const Mesh::Face_index g = m.face(m.opposite(h));
+      if(g != Mesh::null_face() && std::find(gone.begin(), gone.end(), g) == gone.end()) beside.push_back(g);
+    }
+  ASSERT_GE(beside.size(), 3u);
+  for(Mesh::Face_index f : gone) CGAL::Euler::remove_face(m.halfedge(f), m);
+  ASSERT_TRUE(m.is_removed(hole));
+  ASSERT_TRUE(m.has_garbage());
+
+  Mesh collected = m;
+  collected.collect_garbage();
+  const Mesh::Property_map<vertex_descriptor, int> given_c = collected.property_map<vertex_descriptor, int>("v:given").first;
+  std::map<int, vertex_descriptor> in_collected;
+  for(vertex_descriptor v : vertices(collected)) in_collected[given_c[v]] = v;
+
+  const double tol = 1e-13 * bbox_diagonal(m);
+  const vertex_descriptor source(7);
+  Geodesic g(m), c(collected);
+  g.add_source(source);
+  c.add_source(in_collected.at(int(source)));
+  g.propagate();
+  c.propagate();
+  std::size_t reached = 0;
+  for(vertex_descriptor v : vertices(m)) {
+    const double d = g.distance(v), dc = c.distance(in_collected.at(given[v]));
+    if(std::isinf(dc)) EXPECT_TRUE(std::isinf(d)) << v;
+    else { EXPECT_NEAR(d, dc, tol) << v; ++reached; }
+  }
+  EXPECT_GT(reached, num_vertices(m) / 2);
+
+  // Points of the faces beside the holes, found in the collected copy by their corners.
+  for(Mesh::Face_index f : beside) {
+    std::vector<int> corners;
+    for(vertex_descriptor v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(given[v]);
+    Mesh::Face_index fc = Mesh::null_face();
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_target(in_collected.at(corners[0]), collected)) {
+      const Mesh::Face_index candidate = collected.face(h);
+      if(candidate == Mesh::null_face()) continue;
+      std::vector<int> other;
+      for(vertex_descriptor v : CGAL::vertices_around_face(collected.halfedge(candidate), collected)) other.push_back(given_c[v]);
+      if(std::is_permutation(corners.begin(), corners.end(), other.begin())) fc = candidate;
+    }
+    ASSERT_NE(fc, Mesh::null_face());
+    const Point_3 p = CGAL::centroid(m.point(vertex_descriptor(corners[0])), m.point(vertex_descriptor(corners[1])),
+                                     m.point(vertex_descriptor(corners[2])));
+    const double d = g.distance(Face_location(f, {{1. / 3, 1. / 3, 1. / 3}}));
+    // The same point in the collected face, whose corners may come in another order: 1/3 each all the same.
+    const double dc = c.distance(Face_location(fc, {{1. / 3, 1. / 3, 1. / 3}}));
+    EXPECT_NEAR(d, dc, tol) << f;
+    std::vector<Point_3> path, path_c;
+    g.shortest_path_points_to_source_points(Face_location(f, {{1. / 3, 1. / 3, 1. / 3}}), std::back_inserter(path));
+    c.shortest_path_points_to_source_points(Face_location(fc, {{1. / 3, 1. / 3, 1. / 3}}), std::back_inserter(path_c));
+    ASSERT_FALSE(path.empty());
+    EXPECT_LT(CGAL::squared_distance(path.front(), p), tol * tol);
+    EXPECT_NEAR(polyline_length(path), polyline_length(path_c), 1e3 * tol) << f;
+    EXPECT_NEAR(polyline_length(path), d, 1e3 * tol) << f;
+  }
+
+  // Removed descriptors are refused.
+  EXPECT_THROW(g.add_source(hole), std::invalid_argument);
+  EXPECT_THROW(g.add_source(Face_location(gone.front(), {{1, 0, 0}})), std::invalid_argument);
+  EXPECT_THROW(g.distance(hole), std::invalid_argument);
+  EXPECT_THROW(g.distance(Face_location(gone.back(), {{1, 0, 0}})), std::invalid_argument);
+}
+
 } // namespace
