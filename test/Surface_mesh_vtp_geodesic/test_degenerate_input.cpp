@@ -329,6 +329,24 @@ void expect_straight_line_from_every_vertex(const char* name)
   }
 }
 
+// The same from the given vertices only.
+template <class Rules>
+void expect_straight_line_from(const char* name, const std::vector<int>& sources)
+{
+  Mesh m;
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok) << name;
+  const double tol = 1e-12 * bbox_diagonal(m);
+  for(int s : sources) {
+    const vertex_descriptor v(static_cast<Mesh::size_type>(s));
+    CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> > g(m);
+    g.add_source(v);
+    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
+    for(vertex_descriptor w : vertices(m))
+      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol)
+          << name << ", " << Rules::name() << ", from vertex " << v << " to " << w;
+  }
+}
+
 // Found by a sweep of random flat unit squares with T-junctions closed by
 // slivers and needles, flaps and zero-length edges (3 of about 900 wrong; one
 // of them tilted out of its plane): sources inside an edge of the faces beyond
@@ -449,6 +467,30 @@ TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
     expect_straight_line_from_every_vertex<R::Mmp_trimming>(name);
     expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);
   }
+}
+
+// Found by fuzz_flat_slivers (default, exhaustive and trimming rules, and
+// the code of every earlier day): a square whose right side carries a flap
+// (vertex 20, 1e-12 up the side, in one zero-area face) and, 1e-16 below
+// 20, a cluster of copies of one point in zero-area faces, all on the line
+// x = 1.  From any of the copies vertex 20 came out 2e-12, by vertex 5,
+// for the straight line 1e-16.  Pencils along the line, their sources on
+// it, have rays along the edge, and keys that order nothing: the pairwise
+// check took the keys of two of them for ordered and cut the longer one
+// (its source a copy 1e-24 away) beyond the other's end, though no window
+// went on there.  A source exactly on its edge's line is now on it, as one
+// within rounding of it was: the full range of keys, only pointwise tests.
+// (The copies lie 1e-24 apart on a unit square, the sources among them
+// other than those below are refused: "faces about 1e16 times longer".)
+TEST(Zero_area_faces, pencils_along_a_line_of_boundary_flaps_found_by_fuzzing)
+{
+  namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
+  const char* name = "square_with_a_source_on_a_line_of_boundary_flaps_fuzzed.off";
+  const std::vector<int> copies = {12, 14, 17, 21, 22, 25, 28, 30, 31, 32, 33};
+  expect_straight_line_from<R::Vtp_pruning>(name, copies);
+  expect_straight_line_from<R::Exhaustive_pruning>(name, copies);
+  expect_straight_line_from<R::Vtp_trimming>(name, copies);
+  expect_straight_line_from<R::Without_rule_1_pruning>(name, copies);
 }
 
 // The paths on the first of those meshes and on the needle fan below, from

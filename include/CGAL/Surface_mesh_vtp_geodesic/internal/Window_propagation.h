@@ -656,9 +656,10 @@ private:
   // direction through a point of the edge turns by a wide angle over an ulp
   // of its position.  Two things follow.  Its rays cross at rounding-level
   // lengths, so their keys say nothing: the full range, which only the
-  // pointwise tests use.  And a gap of a few ulps left by rounding between
-  // two windows of that source would leave a wide fan of directions out for
-  // good, so a window with the source's foot that close beside it takes the
+  // pointwise tests use (so too for a source exactly on the line, a pencil
+  // along it, whose rays run along the edge).  And a gap of a few ulps left
+  // by rounding between two windows of that source would leave a wide fan
+  // of directions out for good, so a window with the source's foot that close beside it takes the
   // foot in: the paths it adds are shorter than ones through its interval by
   // at most twice that distance.  Only to rounding (`relative` is the
   // engine's 8 ulps): those paths need not exist (past a convex vertex they
@@ -667,7 +668,7 @@ private:
   static void mind_a_source_on_the_edge(Window& w, const FT& relative, const FT& length)
   {
     const FT near = relative * (std::max)(CGAL::abs(w.px), length);
-    if(!(w.py < FT(0)) || -w.py > near || w.px < w.b0 - near || w.px > w.b1 + near) return;
+    if(!(w.py <= FT(0)) || -w.py > near || w.px < w.b0 - near || w.px > w.b1 + near) return;
     if(w.px < w.b0) { w.b0 = w.px; w.d0 = -w.py; }
     else if(w.px > w.b1) { w.b1 = w.px; w.d1 = -w.py; }
     w.k0 = -infinity(); w.k1 = infinity();
