@@ -493,6 +493,23 @@ TEST(Zero_area_faces, pencils_along_a_line_of_boundary_flaps_found_by_fuzzing)
   expect_straight_line_from<R::Without_rule_1_pruning>(name, copies);
 }
 
+// Found by fuzz_flat_slivers (default, chen-han, trimming rules; the code of
+// every earlier day): a tilted square whose source, vertex 23, lies 5.9e-8
+// from vertex 32, 1.05e-7 of the edges beyond (the vertex proximity
+// tolerance is 1e-7).  The directions from 23 through 32 are known to an ulp
+// over that distance, 2e-9 rad: the windows that meet at 32's shadow left a
+// gap 5e-10 wide on a flap 0.56 away, and vertex 24 on it came out 2.5e-11
+// too far, by a path bent at the gap's end.  A vertex up to 1000 times the
+// proximity tolerance from a window's source now carries its rays on.
+TEST(Zero_area_faces, a_vertex_just_beyond_the_proximity_tolerance_of_the_source_found_by_fuzzing)
+{
+  namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
+  const char* name = "tilted_square_with_a_vertex_just_beyond_the_proximity_tolerance_fuzzed.off";
+  expect_straight_line_from_every_vertex(name);
+  expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
+  expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);
+}
+
 // The paths on the first of those meshes and on the needle fan below, from
 // every vertex to every vertex.  The walk back from term to term reached
 // points where the windows that led there had no parent, and went on by

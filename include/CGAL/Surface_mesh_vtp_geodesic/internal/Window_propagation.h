@@ -82,6 +82,7 @@ public:
     : m_mesh(mesh),
       m_relative_length_tolerance(FT(traits.relative_window_length_tolerance())),
       m_relative_proximity_tolerance(FT(traits.relative_vertex_proximity_tolerance())),
+      m_beside_the_source(FT(1000) * m_relative_proximity_tolerance),
       m_rounding(FT(8 * DBL_EPSILON * relative_precision<FT>())),
       m_margin(traits.path_length_comparison_object())
   {}
@@ -624,7 +625,7 @@ private:
     o.end_x = from_end ? FT(0) : o.length;
     o.min_length = m_relative_length_tolerance * o.length;
     o.rounding_length = m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : o.length;
-    o.far_from_the_edge = FT(2) * m_relative_proximity_tolerance * o.length;
+    o.far_from_the_edge = FT(2) * m_beside_the_source * o.length;
     o.input_a = fr.a;
     o.input_b = fr.b;
     m_output.clear();
@@ -675,17 +676,23 @@ private:
     w.exact0 = w.exact1 = false;
   }
 
-  // A source within rounding of an end of the output edge (a vertex an ulp
-  // from a source, as beside zero-area faces) has its rays split between the
-  // faces round that vertex by rounding: the direction through a point next
-  // to it turns by a wide angle over an ulp, and a fan left out there, past
-  // a vertex of flat angle sum, is lost for good.  The vertex carries them
-  // on as a pseudo-source (paths longer by at most twice its distance to the
-  // source; the window's own paths go on as well).
+  // A source close to an end of the output edge (a vertex an ulp from a
+  // source, as beside zero-area faces) has its rays split between the faces
+  // round that vertex by rounding: the direction through a point next to it
+  // turns by a wide angle over an ulp, and a fan left out there, past a
+  // vertex of flat angle sum, is lost for good.  The vertex carries them on
+  // as a pseudo-source (paths longer by at most twice its distance to the
+  // source; the window's own paths go on as well).  Close is up to 1e-4 of
+  // the edge (for double; 1000 times the vertex proximity tolerance): the
+  // directions through a vertex d from the source are known to an ulp over
+  // d, so two windows that meet at its shadow leave a gap of about 1e-16 / d
+  // of the way beyond, and a path bent round it that much longer (found by
+  // fuzz_flat_slivers: a vertex 1.05e-7 of the edge from the source, just
+  // beyond the proximity tolerance, a vertex 0.56 away 2.5e-11 too far).
   void let_an_end_beside_the_source_emit(const Window& n)
   {
     const Output_frame& o = m_frame;
-    const FT near = m_relative_proximity_tolerance * o.length;
+    const FT near = m_beside_the_source * o.length;
     if(-n.py > near) return;
     if(CGAL::abs(n.px - o.start_x) <= near) emit_also_from(o.start_vertex);
     if(CGAL::abs(n.px - o.end_x) <= near) emit_also_from(o.end_vertex);
@@ -999,7 +1006,7 @@ private:
     Index target;               // the halfedge the output goes to
     FT length, min_length;
     FT rounding_length;         // what positions on the output edge are rounded to (see mind_a_source_on_the_edge)
-    FT far_from_the_edge;       // a source farther than this from it is not on it to rounding
+    FT far_from_the_edge;       // a source farther than this from it is neither on it nor beside an end
     FT start_x, end_x;          // the output edge's ends in the output frame
     FT input_a, input_b;        // the input edge's ends in the input frame
     typename Mesh::Frame_motion motion;   // from the input frame to the output frame
@@ -1012,6 +1019,7 @@ private:
   const Mesh& m_mesh;
   const FT m_relative_length_tolerance;
   const FT m_relative_proximity_tolerance;
+  const FT m_beside_the_source;   // relative, see let_an_end_beside_the_source_emit
   const FT m_rounding;   // 8 ulps of FT, relative
   // Absolute, for the windows compared now, from the length of their edge:
   // ties (m_rounding times it) and sources that are one point (see
