@@ -451,8 +451,8 @@ TEST(Zero_area_faces, a_vertex_an_ulp_from_the_source_carries_its_rays_found_by_
 // a fan of 2.8e-3 rad lost between them, which 11, emitting beside the
 // source, carries on.  Trimming cut 11's windows where the source's were
 // shorter, by 2e-13.  Windows whose sources are one point to the engine
-// (within the vertex proximity tolerance of the edge's length, one reached
-// from the other) no longer trim each other.
+// (as close as a vertex beside a source that emits, one reached from the
+// other) no longer trim each other.
 TEST(Zero_area_faces, the_fuzzed_squares_with_other_rule_sets)
 {
   namespace R = CGAL::Surface_mesh_vtp_geodesics_3;

@@ -28,7 +28,7 @@ typedef Window<double> W;
 
 const Distance_margin<double> margin(1e-11);
 const double inf = std::numeric_limits<double>::infinity();
-const double one_point = 1e-7;   // sources closer are one point: the vertex proximity tolerance on a unit edge
+const double one_point = 1e-7;   // sources closer are one point (on a unit edge; the engine takes 1e-4)
 
 // A window over [b0, b1] from the source (px, py) at distance sigma, its rays
 // entering the last face between boundary keys k0 and k1 (exact: the end rays' keys are k0 and k1).

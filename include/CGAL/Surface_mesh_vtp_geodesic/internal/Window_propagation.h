@@ -431,7 +431,7 @@ private:
   void set_frame_tolerances(Index target)
   {
     m_frame_tie = m_rounding * m_mesh.length[target];
-    m_frame_one_point = m_relative_proximity_tolerance * m_mesh.length[target];
+    m_frame_one_point = m_beside_the_source * m_mesh.length[target];
   }
 
   // ------------------------------------------------------------------
@@ -814,7 +814,7 @@ private:
     std::size_t& trimmed = m_stats->pruned_edge_trimming;
     const FT L = m_mesh.length[target];
     const Margin_in_frame margin = margin_in_frame(L);
-    const FT one_point = m_relative_proximity_tolerance * L;
+    const FT one_point = m_beside_the_source * L;
     if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, margin,
                                   one_point, trimmed))
       return false;
@@ -1023,7 +1023,7 @@ private:
   const FT m_rounding;   // 8 ulps of FT, relative
   // Absolute, for the windows compared now, from the length of their edge:
   // ties (m_rounding times it) and sources that are one point (see
-  // are_one_point(); the vertex proximity tolerance times it).
+  // are_one_point(); as close as a vertex beside a source that emits).
   FT m_frame_tie = FT(0);
   FT m_frame_one_point = FT(0);
   const typename Traits::Path_length_comparison m_margin;   // every pruning decision
