@@ -176,7 +176,10 @@ public:
   /// vertex is known only to rounding divided by their distance, and the
   /// vertex itself carries the paths through it (a path bent there is longer
   /// than the straight one by at most the square of that error).  Set to
-  /// ten times the square root of the precision.
+  /// ten times the square root of the precision.  A vertex of an edge that a
+  /// window reaches, up to 1000 times as close to the window's source (1e-4
+  /// of the edge), emits as well: the shadow of such a vertex, seen from the
+  /// source, is placed to rounding over that distance, a gap beyond it.
   static double relative_vertex_proximity_tolerance() { return 1e-7 * std::sqrt(precision()); }
 
   /// An edge more than this many times longer than the shortest edge at

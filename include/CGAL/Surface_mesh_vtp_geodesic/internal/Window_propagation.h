@@ -660,9 +660,9 @@ private:
   // pointwise tests use (so too for a source exactly on the line, a pencil
   // along it, whose rays run along the edge).  And a gap of a few ulps left
   // by rounding between two windows of that source would leave a wide fan
-  // of directions out for good, so a window with the source's foot that close beside it takes the
-  // foot in: the paths it adds are shorter than ones through its interval by
-  // at most twice that distance.  Only to rounding (`relative` is the
+  // of directions out for good, so a window with the source's foot that
+  // close beside it takes the foot in: the paths it adds are shorter than
+  // ones through its interval by at most twice that distance.  Only to rounding (`relative` is the
   // engine's 8 ulps): those paths need not exist (past a convex vertex they
   // do not), and at the vertex proximity tolerance, 1e-7, a source picked
   // 1e-9 of an edge from a vertex came out up to 1.4e-9 too short.
