@@ -312,29 +312,15 @@ TEST(Zero_area_faces, mixed_degenerate_squares)
 }
 
 // A flat (or rigidly moved flat) convex mesh of the test inputs: every vertex
-// distance from every vertex is the straight line, to 1e-12 of the diagonal.
-template <class Rules = CGAL::Surface_mesh_vtp_geodesics_3::Vtp_pruning>
-void expect_straight_line_from_every_vertex(const char* name)
-{
-  Mesh m;
-  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok) << name;
-  const double tol = 1e-12 * bbox_diagonal(m);
-  for(vertex_descriptor v : vertices(m)) {
-    CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> > g(m);
-    g.add_source(v);
-    g.propagate(CGAL::Surface_mesh_vtp_geodesics_3::parameters::record_windows(false));
-    for(vertex_descriptor w : vertices(m))
-      EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol)
-          << name << ", " << Rules::name() << ", from vertex " << v << " to " << w;
-  }
-}
-
-// The same from the given vertices only.
+// distance from the given vertices (all of them if none are given) is the
+// straight line, to 1e-12 of the diagonal.
 template <class Rules>
-void expect_straight_line_from(const char* name, const std::vector<int>& sources)
+void expect_straight_line_from(const char* name, std::vector<int> sources)
 {
   Mesh m;
   ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok) << name;
+  if(sources.empty())
+    for(vertex_descriptor v : vertices(m)) sources.push_back(int(v));
   const double tol = 1e-12 * bbox_diagonal(m);
   for(int s : sources) {
     const vertex_descriptor v(static_cast<Mesh::size_type>(s));
@@ -345,6 +331,12 @@ void expect_straight_line_from(const char* name, const std::vector<int>& sources
       EXPECT_NEAR(g.distance(w), euclid(m.point(w), m.point(v)), tol)
           << name << ", " << Rules::name() << ", from vertex " << v << " to " << w;
   }
+}
+
+template <class Rules = CGAL::Surface_mesh_vtp_geodesics_3::Vtp_pruning>
+void expect_straight_line_from_every_vertex(const char* name)
+{
+  expect_straight_line_from<Rules>(name, {});
 }
 
 // Found by a sweep of random flat unit squares with T-junctions closed by
