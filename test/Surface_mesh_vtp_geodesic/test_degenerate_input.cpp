@@ -502,6 +502,25 @@ TEST(Zero_area_faces, a_vertex_just_beyond_the_proximity_tolerance_of_the_source
   expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);
 }
 
+// Found by fuzz_flat_slivers (default, exhaustive, chen-han and no-rules-2-3
+// rules, and the code of every earlier day): a tilted square whose vertex 32,
+// a copy of vertex 24, is the apex of a boundary flap of near-zero area.
+// From 32, its windows reached a face 3e-10 away unfolded along two ways that
+// disagree by 1.1e-16 (ulps of the flap's edges, 0.38 long), both 1.6e-17
+// from the line of the face's edge.  Rule 1 cut one image at the separating
+// point of the other, 1e-16 from where its own line to the apex crosses the
+// edge: a fan of 45 degrees, and vertex 12, 0.55 away, came out 1.8e-11 too
+// far.  Windows whose sources are one point no longer cut each other.
+TEST(Zero_area_faces, a_rule_1_cut_between_two_images_of_the_source_found_by_fuzzing)
+{
+  namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
+  const char* name = "tilted_square_cut_by_rule_1_between_images_of_the_source_fuzzed.off";
+  expect_straight_line_from_every_vertex(name);
+  expect_straight_line_from_every_vertex<R::Exhaustive_pruning>(name);
+  expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
+  expect_straight_line_from_every_vertex<R::Without_rules_2_3_pruning>(name);
+}
+
 // The paths on the first of those meshes and on the needle fan below, from
 // every vertex to every vertex.  The walk back from term to term reached
 // points where the windows that led there had no parent, and went on by

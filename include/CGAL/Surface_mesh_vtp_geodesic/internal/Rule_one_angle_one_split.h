@@ -24,6 +24,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/One_point_sources.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_one_angle_two_sides.h>
 
 #include <utility>
@@ -37,19 +38,24 @@ struct Apex_occupant
 {
   FT distance = internal::infinity<FT>();   // of the occupant's path to C
   FT point = FT(0);                         // S, where it enters the face
+  Source_image<FT> image;                   // its source (see are_one_point)
 
-  // A window that sees C as `a` describes occupies the angle if it is shorter there.
-  void occupy(const Apex_visibility<FT>& a)
+  // The window w, which sees C as `a` describes, occupies the angle if it is shorter there.
+  template <class Window>
+  void occupy(const Apex_visibility<FT>& a, const Window& w)
   {
-    if(a.distance < distance) { distance = a.distance; point = a.sp; }
+    if(a.distance < distance) { distance = a.distance; point = a.sp; image = Source_image<FT>(w); }
   }
 
-  // Whether the rays of the window `a` describes are to be cut, and where:
-  // at the occupant's entry point, if the occupant is shorter at C.
-  template <class Comparison>
-  std::pair<bool, FT> barrier(const Apex_visibility<FT>& a, const Comparison& comparison) const
+  // Whether the rays of the window w, which sees C as `a` describes, are to
+  // be cut, and where: at the occupant's entry point, if the occupant is
+  // shorter at C and its source not one point with w's (closer than `near`).
+  template <class Window, class Comparison>
+  std::pair<bool, FT> barrier(const Apex_visibility<FT>& a, const Window& w, const Comparison& comparison,
+                              const FT& near) const
   {
-    return std::make_pair(comparison.shorter(distance, a.distance), point);
+    return std::make_pair(comparison.shorter(distance, a.distance) && !are_one_point(w, image, near, comparison),
+                          point);
   }
 };
 

@@ -25,6 +25,7 @@
 
 #include <CGAL/disable_warnings.h>
 
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/One_point_sources.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Rule_pairwise_window_check.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 #include <CGAL/number_type_basic.h>   // CGAL::sqrt and to_double of the basic number types
@@ -128,25 +129,6 @@ bool trim_where_longer(Window<FT>& v, const Window<FT>& u, const FT& l, const FT
     if(c < v.b1) { v.b1 = c; v.d1 = distance_to_source(v, v.b1); v.exact1 = false; }
   }
   return false;
-}
-
-// Whether the sources of two windows are one point to the engine: closer
-// than `near`, their sigmas no further apart than they are (one reached
-// from the other), as a vertex that emits beside a source (see
-// Window_propagation::let_an_end_beside_the_source_emit).  The rays that
-// pass between the two are split between their windows by rounding: the
-// source's unfoldings on either side of the vertex disagree by ulps, which
-// turns its directions there by a wide angle (near slivers), and the
-// vertex's windows carry the directions lost in that gap, unless trimmed
-// away where the source's are shorter (found by fuzz_flat_slivers).
-template <class FT, class Comparison>
-bool are_one_point(const Window<FT>& a, const Window<FT>& b, const FT& near, const Comparison& comparison)
-{
-  const FT dx = a.px - b.px, dy = a.py - b.py;
-  const FT squared = dx * dx + dy * dy;
-  if(!(squared <= near * near)) return false;
-  const FT apart = CGAL::abs(a.sigma - b.sigma);
-  return !(apart > CGAL::sqrt(squared) + comparison.tie_width((std::max)(a.sigma, b.sigma)));
 }
 
 // Trims two windows on the same edge (in the same frame) against each

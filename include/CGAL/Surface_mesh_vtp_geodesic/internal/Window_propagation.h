@@ -32,6 +32,7 @@
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Goal_bound.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Number_type_limits.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/One_point_sources.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Point_source.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Propagation_request.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Propagation_state.h>
@@ -457,7 +458,7 @@ private:
     // Rule 1: the list's distance to C and its separating point.
     m_visibility.clear();
     FT best = infinity(), separating_point = FT(0);
-    Index best_lineage = null_index;
+    Index best_window = null_index;
     for(Index i = list.head; i != null_index; i = m_state.arena[i].next) {
       const Window& w = m_state.arena[i];
       if(!(w.py < FT(0)) || !(L > FT(0))) {
@@ -474,7 +475,7 @@ private:
           for(const FT& x : candidates) {
             const FT dx = cx - x;
             const FT d = distance_at(w, x) + CGAL::sqrt(dx * dx + cy * cy);
-            if(d < best) { best = d; separating_point = x; best_lineage = w.lineage; }
+            if(d < best) { best = d; separating_point = x; best_window = i; }
           }
         }
         continue;
@@ -482,17 +483,26 @@ private:
       const Apex_visibility<FT> a = apex_visibility(w, cx, cy);
       m_visibility.push_back(std::make_pair(i, Pencil::rays));
       m_apex.push_back(a);
-      if(a.distance < best) { best = a.distance; separating_point = a.sp; best_lineage = w.lineage; }
-      if(Rules::one_angle_one_split) m_state.occupants[h].occupy(a);
+      if(a.distance < best) { best = a.distance; separating_point = a.sp; best_window = i; }
+      if(Rules::one_angle_one_split) m_state.occupants[h].occupy(a, w);
     }
-    if(best_lineage != null_index)
-      update_distance(vc, best, m_state.lineages.source(best_lineage), m_state.lineages.error(best_lineage));
+    Source_image<FT> best_image;   // a copy: emitting may move the arena
+    if(best_window != null_index) {
+      const Window& w = m_state.arena[best_window];
+      best_image = Source_image<FT>(w);
+      update_distance(vc, best, m_state.lineages.source(w.lineage), m_state.lineages.error(w.lineage));
+    }
     // Lengths to C, computed in the frame of AB, tie below 8 ulps of its length.
     const Margin_in_frame apex_margin = margin_in_frame(L);
+    const FT one_point = m_beside_the_source * L;
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
-    if(Rules::one_angle_one_split)
-      for(const Apex_visibility<FT>& a : m_apex) m_barrier.push_back(m_state.occupants[h].barrier(a, apex_margin));
+    if(Rules::one_angle_one_split) {
+      std::size_t k = 0;
+      for(const std::pair<Index, Pencil>& e : m_visibility)
+        if(e.second == Pencil::rays)
+          m_barrier.push_back(m_state.occupants[h].barrier(m_apex[k++], m_state.arena[e.first], apex_margin, one_point));
+    }
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
@@ -516,11 +526,13 @@ private:
         const FT& t = a.t;
         // The rays of w may not cross the segment from S to C: Rule 1 with
         // the list's separating point, or the occupant's path (one angle one
-        // split).  Windows tied with the best one at C are not cut: a cut at
-        // an S an ulp from t takes a wide fan of directions from a source an
-        // ulp from the edge's line.
-        const bool cut = Rules::one_angle_one_split ? m_barrier[k].first
-                                                    : Rules::rule_1 && apex_margin.shorter(best, a.distance);
+        // split).  Windows tied with the best one at C, or whose source and
+        // its are one point, are not cut: a cut at an S an ulp from t takes
+        // a wide fan of directions from a source an ulp from the edge's line.
+        const bool cut = Rules::one_angle_one_split
+                           ? m_barrier[k].first
+                           : Rules::rule_1 && apex_margin.shorter(best, a.distance)
+                               && !are_one_point(w, best_image, one_point, apex_margin);
         const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
         std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
         ++k;
