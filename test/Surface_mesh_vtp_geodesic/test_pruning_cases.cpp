@@ -222,7 +222,7 @@ TEST(Pairwise_check, key_ordered_windows_trim_the_rays_that_cross_a_shorter_boun
 {
   W f = window(0, 1, 0.2, -1, 0.5, 0, 1);
   W g = window(0.5, 1.5, 0.8, -1, 0, 2, 3);
-  EXPECT_EQ(check_window_pair(f, g, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(check_window_pair(f, g, margin, one_point), Pair_outcome::keep_both);
   EXPECT_EQ(f.b1, 0.5);
   EXPECT_FALSE(f.exact1);
   EXPECT_EQ(g.b0, 0.5);
@@ -233,7 +233,7 @@ TEST(Pairwise_check, key_ordered_windows_tied_at_the_crossing_are_kept)
 {
   W f = window(0, 1, 0.2, -1, 0, 0, 1);   // both at distance sqrt(1.09) at x = 0.5
   W g = window(0.5, 1.5, 0.8, -1, 0, 2, 3);
-  EXPECT_EQ(check_window_pair(f, g, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(check_window_pair(f, g, margin, one_point), Pair_outcome::keep_both);
   EXPECT_EQ(f.b1, 1.);
   EXPECT_EQ(g.b0, 0.5);
 }
@@ -244,19 +244,41 @@ TEST(Pairwise_check, a_window_dominated_over_the_overlap_is_removed)
 {
   W a = window(0, 1, 0.5, -1, 0, 0, 1, false);
   W b = window(0, 1, 0.5, -1, 1, 0, 1, false);
-  EXPECT_EQ(check_window_pair(a, b, margin), Pair_outcome::second_removed);
+  EXPECT_EQ(check_window_pair(a, b, margin, one_point), Pair_outcome::second_removed);
   W c = window(0, 1, 0.5, -1, 1, 0, 1, false);
   W d = window(0, 1, 0.5, -1, 0, 0, 1, false);
-  EXPECT_EQ(check_window_pair(c, d, margin), Pair_outcome::first_removed);
+  EXPECT_EQ(check_window_pair(c, d, margin, one_point), Pair_outcome::first_removed);
 }
 
 TEST(Pairwise_check, near_ties_within_the_margin_are_kept)
 {
   W a = window(0, 1, 0.5, -1, 1, 0, 1, false);
   W b = window(0, 1, 0.5, -1, 1 + 1e-13, 0, 1, false);
-  EXPECT_EQ(check_window_pair(a, b, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(check_window_pair(a, b, margin, one_point), Pair_outcome::keep_both);
   EXPECT_EQ(b.b0, 0.);
   EXPECT_EQ(b.b1, 1.);
+}
+
+// Windows whose sources are one point (a vertex 5e-8 beside the source,
+// reached from it) do not prune each other: with ordered keys, the source,
+// shorter at the end of its interval, would cut the rays of the vertex's
+// window that cross its boundary ray there.  One a little farther, or
+// reached by a longer path, is cut.
+TEST(Pairwise_check, windows_of_one_point_are_both_kept)
+{
+  const double d = 5e-8;
+  W source = window(0, 0.5, 0.5, -1, 0, 0, 1);
+  W vertex = window(0.25, 1, 0.5 + d, -1, d, 2, 3);
+  EXPECT_EQ(check_window_pair(source, vertex, margin, one_point), Pair_outcome::keep_both);
+  EXPECT_EQ(vertex.b0, 0.25);
+  W farther = window(0.25, 1, 0.5 + 4 * d, -1, 4 * d, 2, 3);
+  EXPECT_EQ(check_window_pair(source, farther, margin, one_point), Pair_outcome::keep_both);
+  EXPECT_EQ(farther.b0, 0.5);
+  W later = window(0.25, 1, 0.5 + d, -1, 3 * d, 2, 3);   // the same point, by a path longer than from the source
+  EXPECT_EQ(check_window_pair(source, later, margin, one_point), Pair_outcome::keep_both);
+  EXPECT_EQ(later.b0, 0.5);
+  EXPECT_EQ(source.b0, 0.);
+  EXPECT_EQ(source.b1, 0.5);
 }
 
 // Two sources on either side, each shorter on its own half: a partial
@@ -265,7 +287,7 @@ TEST(Pairwise_check, windows_each_shorter_on_one_side_are_both_kept)
 {
   W a = window(0, 1, 0, -1, 0, 0, 1, false);
   W b = window(0, 1, 1, -1, 0, 0, 1, false);
-  EXPECT_EQ(check_window_pair(a, b, margin), Pair_outcome::keep_both);
+  EXPECT_EQ(check_window_pair(a, b, margin, one_point), Pair_outcome::keep_both);
   EXPECT_EQ(a.b1, 1.);
   EXPECT_EQ(b.b0, 0.);
 }
@@ -687,7 +709,8 @@ TEST(Pairwise_check, every_removed_ray_is_dominated_where_it_crosses_the_kept_wi
     }
     ++checked;
     W a = a0, b = b0;
-    const Pair_outcome o = check_window_pair(a, b, margin);
+    // near = 0: the checks themselves, also between the two unfoldings above.
+    const Pair_outcome o = check_window_pair(a, b, margin, 0.);
     const bool a_kept = o != Pair_outcome::first_removed, b_kept = o != Pair_outcome::second_removed;
     ASSERT_TRUE(a_kept || b_kept);
     // A removed ray of w0 (original) must cross a point where `other` (kept) is shorter.

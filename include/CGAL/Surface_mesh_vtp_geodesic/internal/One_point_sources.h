@@ -14,7 +14,7 @@
 // there by a wide angle.  Which of two such windows is shorter is then
 // decided by rounding, and the rays one would take from the other (by
 // trimming, by Rule 1's cut at the separating point, by Chen and Han's
-// barrier) may carry the only path.  fuzz_flat_slivers found both: a vertex
+// barrier, by the pairwise checks) may carry the only path.  fuzz_flat_slivers found both: a vertex
 // emitting beside the source, trimmed where the source's windows were
 // shorter by 2e-13, and a Rule 1 cut at an image of the source 1e-16 from
 // the window's own, which left a vertex 0.55 away 1.8e-11 too far.  So such

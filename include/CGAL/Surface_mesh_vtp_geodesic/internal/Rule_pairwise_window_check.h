@@ -25,7 +25,8 @@
 // Every comparison asks for a margin (Distance_margin): a rounding-level
 // "win" at a tie would remove rays whose replacement, a path bent at the
 // crossing point, is carried by no window.  Near-ties are kept: pruning less
-// costs time, never correctness.
+// costs time, never correctness.  So are windows whose sources are one point
+// to the engine (One_point_sources.h): their order is rounding's.
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_PAIRWISE_WINDOW_CHECK_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_RULE_PAIRWISE_WINDOW_CHECK_H
@@ -33,6 +34,7 @@
 #include <CGAL/disable_warnings.h>
 
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Distance_margin.h>
+#include <CGAL/Surface_mesh_vtp_geodesic/internal/One_point_sources.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/internal/Window.h>
 #include <CGAL/number_type_basic.h>   // CGAL::sqrt and to_double of the basic number types
 #include <CGAL/number_utils.h>
@@ -208,15 +210,17 @@ inline Pair_outcome swapped(Pair_outcome o)
        : o == Pair_outcome::second_removed ? Pair_outcome::first_removed : o;
 }
 
-// Cross-checks two windows on the same halfedge that crossed the same face.
+// Cross-checks two windows on the same halfedge that crossed the same face,
+// unless their sources are one point (closer than `near`, see are_one_point).
 template <class FT, class Margin>
-Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Margin& margin)
+Pair_outcome check_window_pair(Window<FT>& a, Window<FT>& b, const Margin& margin, const FT& near)
 {
   // Side by side in the same order along the edge and along the boundary
   // path (the common case): no ray crosses the other window, nothing to
   // cut, no overlap.  For windows of positive width (all that propagate)
   // this is what the tests below find, without running them.
   if((a.b1 <= b.b0 && a.k1 <= b.k0) || (b.b1 <= a.b0 && b.k1 <= a.k0)) return Pair_outcome::keep_both;
+  if(are_one_point(a, b, near, margin)) return Pair_outcome::keep_both;
   Pair_outcome o = Pair_outcome::keep_both;
   if(a.k1 <= b.k0) o = check_key_ordered_pair(a, b, margin);
   else if(b.k1 <= a.k0) o = swapped(check_key_ordered_pair(b, a, margin));

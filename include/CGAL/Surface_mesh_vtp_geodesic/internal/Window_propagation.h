@@ -873,7 +873,7 @@ private:
   Pair_outcome check_pair(Window& a, Window& b)
   {
     const Margin_in_frame margin{m_margin, m_frame_tie};
-    const Pair_outcome c = check_window_pair(a, b, margin);
+    const Pair_outcome c = check_window_pair(a, b, margin, m_frame_one_point);
     if(!Rules::pairwise_trimming || c != Pair_outcome::keep_both || !((std::max)(a.b0, b.b0) < (std::min)(a.b1, b.b1)))
       return c;
     const FT a0 = a.b0, a1 = a.b1, b0 = b.b0, b1 = b.b1;
