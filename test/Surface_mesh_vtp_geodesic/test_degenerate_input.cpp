@@ -521,6 +521,24 @@ TEST(Zero_area_faces, a_rule_1_cut_between_two_images_of_the_source_found_by_fuz
   expect_straight_line_from_every_vertex<R::Without_rules_2_3_pruning>(name);
 }
 
+// Found by fuzz_flat_slivers (every rule set but mmp, and the code of every
+// earlier day): a tilted square whose vertex 11 lies 3.5e-10 from the edge
+// from 30 to 4 (a sliver between them), 3.5e-7 from the source, vertex 33, and
+// on the straight line from 33 to vertex 7.  The source's windows over the
+// edges opposite to it, 11 -> 4 and 30 -> 11, meet at 11's shadow with a gap
+// of an ulp seen from 3.5e-7, 3.1e-10 wide at vertex 7, which came out
+// 4.2e-12 too far.  11 did not emit beside the source: the ends of the edges
+// a window reaches were checked for the windows a face crossing sends on,
+// not for the first windows of a source.
+TEST(Zero_area_faces, a_vertex_beside_the_source_on_its_opposite_edge_found_by_fuzzing)
+{
+  namespace R = CGAL::Surface_mesh_vtp_geodesics_3;
+  const char* name = "tilted_square_with_a_vertex_beside_the_source_on_its_opposite_edge_fuzzed.off";
+  expect_straight_line_from_every_vertex(name);
+  expect_straight_line_from_every_vertex<R::Chen_han_pruning>(name);
+  expect_straight_line_from_every_vertex<R::Vtp_trimming>(name);
+}
+
 // The paths on the first of those meshes and on the needle fan below, from
 // every vertex to every vertex.  The walk back from term to term reached
 // points where the windows that led there had no parent, and went on by

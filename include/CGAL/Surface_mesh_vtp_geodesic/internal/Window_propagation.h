@@ -363,6 +363,7 @@ private:
       w.lineage = lineage;
       w.k0 = w.k1 = FT(0);                      // v, where the path b -> v -> a bends (see begin_output)
       w.exact0 = w.exact1 = true;
+      let_an_end_beside_the_source_emit(w, w.b0, w.b1, b, a, L);
       mind_a_source_on_the_edge(w, m_rounding, m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : L);
       w.hops_left = hops_left_after(target);   // about to cross its edge
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
@@ -415,6 +416,7 @@ private:
       w.lineage = lineage;
       w.k0 = -infinity(); w.k1 = infinity();
       w.exact0 = w.exact1 = false;
+      let_an_end_beside_the_source_emit(w, w.b0, w.b1, m_mesh.origin[target], m_mesh.origin[next_halfedge(target)], L);
       w.hops_left = hops_left_after(target);
       if(is_beyond_maximum_distance(w)) { ++m_stats->pruned_beyond_maximum_distance; continue; }
       if(misses_goal(w, target)) { ++m_stats->pruned_off_goal; continue; }
@@ -688,9 +690,11 @@ private:
     w.exact0 = w.exact1 = false;
   }
 
-  // A source close to an end of the output edge (a vertex an ulp from a
-  // source, as beside zero-area faces) has its rays split between the faces
-  // round that vertex by rounding: the direction through a point next to it
+  // A source close to an end of an edge one of its windows reaches (from
+  // start_x to end_x, `length` long: an output edge, or one opposite to the
+  // source as it emits), as a vertex an ulp from a source beside zero-area
+  // faces, has its rays split between the faces round that vertex by
+  // rounding: the direction through a point next to it
   // turns by a wide angle over an ulp, and a fan left out there, past a
   // vertex of flat angle sum, is lost for good.  The vertex carries them on
   // as a pseudo-source (paths longer by at most twice its distance to the
@@ -700,14 +704,16 @@ private:
   // d, so two windows that meet at its shadow leave a gap of about 1e-16 / d
   // of the way beyond, and a path bent round it that much longer (found by
   // fuzz_flat_slivers: a vertex 1.05e-7 of the edge from the source, just
-  // beyond the proximity tolerance, a vertex 0.56 away 2.5e-11 too far).
-  void let_an_end_beside_the_source_emit(const Window& n)
+  // beyond the proximity tolerance, a vertex 0.56 away 2.5e-11 too far; and
+  // a vertex 3.5e-7 from the source on the edge opposite to it, of no other
+  // window, a vertex 0.35 away 4.2e-12 too far).
+  void let_an_end_beside_the_source_emit(const Window& n, const FT& start_x, const FT& end_x, Index start_vertex,
+                                         Index end_vertex, const FT& length)
   {
-    const Output_frame& o = m_frame;
-    const FT near = m_beside_the_source * o.length;
+    const FT near = m_beside_the_source * length;
     if(-n.py > near) return;
-    if(CGAL::abs(n.px - o.start_x) <= near) emit_also_from(o.start_vertex);
-    if(CGAL::abs(n.px - o.end_x) <= near) emit_also_from(o.end_vertex);
+    if(CGAL::abs(n.px - start_x) <= near) emit_also_from(start_vertex);
+    if(CGAL::abs(n.px - end_x) <= near) emit_also_from(end_vertex);
   }
 
   // Propagates the rays of w entering at [x0, x1] onto the output edge, then
@@ -779,7 +785,7 @@ private:
     // tolerance settles them, as b0 and b1, and so px where it matters, are
     // within the edge's length of its origin.)
     if(!(-n.py > o.far_from_the_edge)) {
-      let_an_end_beside_the_source_emit(n);
+      let_an_end_beside_the_source_emit(n, o.start_x, o.end_x, o.start_vertex, o.end_vertex, o.length);
       mind_a_source_on_the_edge(n, m_rounding, o.rounding_length);
     }
     if(is_beyond_maximum_distance(n)) { ++m_stats->pruned_beyond_maximum_distance; return; }
