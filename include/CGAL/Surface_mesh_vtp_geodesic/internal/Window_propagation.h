@@ -531,21 +531,24 @@ private:
         // split).  Windows tied with the best one at C, or whose source and
         // its are one point, are not cut: a cut at an S an ulp from t takes
         // a wide fan of directions from a source an ulp from the edge's line.
-        const bool cut = Rules::one_angle_one_split
-                           ? m_barrier[k].first
-                           : Rules::rule_1 && apex_margin.shorter(best, a.distance)
-                               && !are_one_point(w, best_image, one_point, apex_margin);
+        // (One point is asked only where the cut would take rays.)
+        const bool longer_at_C = Rules::one_angle_one_split ? m_barrier[k].first
+                                                            : Rules::rule_1 && apex_margin.shorter(best, a.distance);
+        const auto cut_at_S = [&](bool takes_rays) {
+          return longer_at_C && takes_rays
+                 && (Rules::one_angle_one_split || !are_one_point(w, best_image, one_point, apex_margin));
+        };
         const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
         std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
         ++k;
         if(left) {
           const FT end = (std::min)(w.b1, t);
-          const FT l1 = cut ? (std::min)(end, S) : end;
+          const FT l1 = cut_at_S(S < end) ? S : end;
           if(l1 < end && end > w.b0) ++pruned;
           if(l1 > w.b0) emit_part(w, w.b0, l1, l1 == t);
         } else {
           const FT begin = (std::max)(w.b0, t);
-          const FT r0 = cut ? (std::max)(begin, S) : begin;
+          const FT r0 = cut_at_S(S > begin) ? S : begin;
           if(r0 > begin && begin < w.b1) ++pruned;
           if(w.b1 > r0) emit_part(w, r0, w.b1, r0 == t);
         }
@@ -694,19 +697,19 @@ private:
   // start_x to end_x, `length` long: an output edge, or one opposite to the
   // source as it emits), as a vertex an ulp from a source beside zero-area
   // faces, has its rays split between the faces round that vertex by
-  // rounding: the direction through a point next to it
-  // turns by a wide angle over an ulp, and a fan left out there, past a
-  // vertex of flat angle sum, is lost for good.  The vertex carries them on
-  // as a pseudo-source (paths longer by at most twice its distance to the
-  // source; the window's own paths go on as well).  Close is up to 1e-4 of
-  // the edge (for double; 1000 times the vertex proximity tolerance): the
-  // directions through a vertex d from the source are known to an ulp over
-  // d, so two windows that meet at its shadow leave a gap of about 1e-16 / d
-  // of the way beyond, and a path bent round it that much longer (found by
-  // fuzz_flat_slivers: a vertex 1.05e-7 of the edge from the source, just
-  // beyond the proximity tolerance, a vertex 0.56 away 2.5e-11 too far; and
-  // a vertex 3.5e-7 from the source on the edge opposite to it, of no other
-  // window, a vertex 0.35 away 4.2e-12 too far).
+  // rounding: the direction through a point next to it turns by a wide
+  // angle over an ulp, and a fan left out there, past a vertex of flat angle
+  // sum, is lost for good.  The vertex carries them on as a pseudo-source
+  // (paths longer by at most twice its distance to the source; the window's
+  // own paths go on as well).  Close is up to 1e-4 of the edge (for double;
+  // 1000 times the vertex proximity tolerance): the directions through a
+  // vertex d from the source are known to an ulp over d, so two windows that
+  // meet at its shadow leave a gap of about 1e-16 / d of the way beyond, and
+  // a path bent round it that much longer.  Found by fuzz_flat_slivers: a
+  // vertex 1.05e-7 of the edge from the source, just beyond the proximity
+  // tolerance, left a vertex 0.56 away 2.5e-11 too far; one 3.5e-7 from the
+  // source on an edge opposite to it (when only the windows a face crossing
+  // sends on were checked) a vertex 0.35 away 4.2e-12 too far.
   void let_an_end_beside_the_source_emit(const Window& n, const FT& start_x, const FT& end_x, Index start_vertex,
                                          Index end_vertex, const FT& length)
   {
