@@ -13,13 +13,13 @@
 // crossed, not of the edge compared on; that turns the source's directions
 // there by a wide angle.  Which of two such windows is shorter is then
 // decided by rounding, and the rays one would take from the other (by
-// trimming, by Rule 1's cut at the separating point, by Chen and Han's
-// barrier, by the pairwise checks) may carry the only path.  fuzz_flat_slivers found both: a vertex
-// emitting beside the source, trimmed where the source's windows were
-// shorter by 2e-13, and a Rule 1 cut at an image of the source 1e-16 from
-// the window's own, which left a vertex 0.55 away 1.8e-11 too far.  So such
-// windows do not prune each other; where they overlap they carry nearly the
-// same paths, so little is kept twice.
+// trimming, Rule 1's cut at the separating point, Chen and Han's barrier or
+// the pairwise checks) may carry the only path.  fuzz_flat_slivers found
+// two: a vertex emitting beside the source, trimmed where the source's
+// windows were shorter by 2e-13, and a Rule 1 cut at an image of the source
+// 1e-16 from the window's own, which left a vertex 0.55 away 1.8e-11 too
+// far.  So such windows do not prune each other; where they overlap they
+// carry nearly the same paths, so little is kept twice.
 
 #ifndef CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_ONE_POINT_SOURCES_H
 #define CGAL_SURFACE_MESH_VTP_GEODESIC_INTERNAL_ONE_POINT_SOURCES_H

@@ -488,7 +488,7 @@ private:
       if(a.distance < best) { best = a.distance; separating_point = a.sp; best_window = i; }
       if(Rules::one_angle_one_split) m_state.occupants[h].occupy(a, w);
     }
-    Source_image<FT> best_image;   // a copy: emitting may move the arena
+    Source_image<FT> best_image;   // of the best window, for the cuts below
     if(best_window != null_index) {
       const Window& w = m_state.arena[best_window];
       best_image = Source_image<FT>(w);
@@ -503,7 +503,8 @@ private:
       std::size_t k = 0;
       for(const std::pair<Index, Pencil>& e : m_visibility)
         if(e.second == Pencil::rays)
-          m_barrier.push_back(m_state.occupants[h].barrier(m_apex[k++], m_state.arena[e.first], apex_margin, one_point));
+          m_barrier.push_back(
+              m_state.occupants[h].barrier(m_apex[k++], m_state.arena[e.first], apex_margin, one_point));
     }
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
