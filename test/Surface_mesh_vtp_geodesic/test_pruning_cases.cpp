@@ -341,34 +341,35 @@ TEST(One_angle_one_split, later_longer_windows_are_cut_at_the_occupants_path)
   Apex_occupant<double> occupant;
   const W first = window(0, 1, 0.4, -1, 0, 0, 1);
   occupant.occupy(apex_visibility(first, 0.5, 1.), first);
-  EXPECT_FALSE(occupant.barrier(apex_visibility(first, 0.5, 1.), first, margin, one_point).first);
+  EXPECT_FALSE(occupant.barrier(apex_visibility(first, 0.5, 1.), margin).first);
   EXPECT_DOUBLE_EQ(occupant.point, 0.45);   // where the line from (0.4, -1) to C crosses the edge
   EXPECT_DOUBLE_EQ(occupant.distance, std::sqrt(0.01 + 4));
 
   const W longer = window(0.2, 0.9, 0.8, -1, 0.1, 0, 1);
   occupant.occupy(apex_visibility(longer, 0.5, 1.), longer);
-  const std::pair<bool, double> b = occupant.barrier(apex_visibility(longer, 0.5, 1.), longer, margin, one_point);
+  const std::pair<bool, double> b = occupant.barrier(apex_visibility(longer, 0.5, 1.), margin);
   EXPECT_TRUE(b.first);
   EXPECT_DOUBLE_EQ(b.second, 0.45);
   EXPECT_DOUBLE_EQ(occupant.point, 0.45);   // still the first one's
 
   const W tied = window(0, 1, 0.6, -1, 0, 0, 1);   // mirror image: the same distance to C
   occupant.occupy(apex_visibility(tied, 0.5, 1.), tied);
-  EXPECT_FALSE(occupant.barrier(apex_visibility(tied, 0.5, 1.), tied, margin, one_point).first);
+  EXPECT_FALSE(occupant.barrier(apex_visibility(tied, 0.5, 1.), margin).first);
 
   const W shorter = window(0, 1, 0.5, -0.5, 0, 0, 1);
   occupant.occupy(apex_visibility(shorter, 0.5, 1.), shorter);
-  EXPECT_FALSE(occupant.barrier(apex_visibility(shorter, 0.5, 1.), shorter, margin, one_point).first);
+  EXPECT_FALSE(occupant.barrier(apex_visibility(shorter, 0.5, 1.), margin).first);
   EXPECT_DOUBLE_EQ(occupant.distance, 1.5);
   EXPECT_DOUBLE_EQ(occupant.point, 0.5);
-  const std::pair<bool, double> f = occupant.barrier(apex_visibility(first, 0.5, 1.), first, margin, one_point);
+  const std::pair<bool, double> f = occupant.barrier(apex_visibility(first, 0.5, 1.), margin);
   EXPECT_TRUE(f.first);
   EXPECT_DOUBLE_EQ(f.second, 0.5);
 }
 
 // One angle one split, and Rule 1 alike: a window whose source is one point
 // with the occupant's (as close as a vertex beside a source that emits) is
-// not cut by it, however much longer at C; one a little farther is.
+// not cut by it, however much longer at C (propagate_list asks
+// are_one_point with the occupant's image); one a little farther is.
 TEST(One_angle_one_split, a_window_of_one_point_with_the_occupant_is_not_cut)
 {
   const double d = 5e-8;
@@ -377,11 +378,15 @@ TEST(One_angle_one_split, a_window_of_one_point_with_the_occupant_is_not_cut)
   occupant.occupy(apex_visibility(source, 0.5, 1.), source);
   const W vertex = window(0, 1, 0.5 + d, -1, d, 0, 1);   // longer at C by d
   occupant.occupy(apex_visibility(vertex, 0.5, 1.), vertex);
-  EXPECT_FALSE(occupant.barrier(apex_visibility(vertex, 0.5, 1.), vertex, margin, one_point).first);
+  EXPECT_EQ(occupant.image.px, source.px);   // the occupant is still the source
+  EXPECT_TRUE(occupant.barrier(apex_visibility(vertex, 0.5, 1.), margin).first);
+  EXPECT_TRUE(are_one_point(vertex, occupant.image, one_point, margin));
   const W farther = window(0, 1, 0.5 + 4 * d, -1, 4 * d, 0, 1);
-  EXPECT_TRUE(occupant.barrier(apex_visibility(farther, 0.5, 1.), farther, margin, one_point).first);
+  EXPECT_TRUE(occupant.barrier(apex_visibility(farther, 0.5, 1.), margin).first);
+  EXPECT_FALSE(are_one_point(farther, occupant.image, one_point, margin));
   const W later = window(0, 1, 0.5 + d, -1, 3 * d, 0, 1);   // the same point, by a path longer than from the source
-  EXPECT_TRUE(occupant.barrier(apex_visibility(later, 0.5, 1.), later, margin, one_point).first);
+  EXPECT_TRUE(occupant.barrier(apex_visibility(later, 0.5, 1.), margin).first);
+  EXPECT_FALSE(are_one_point(later, occupant.image, one_point, margin));
 }
 
 // MMP's window trimming: two windows crossing once split the overlap at their tie.

@@ -47,15 +47,14 @@ struct Apex_occupant
     if(a.distance < distance) { distance = a.distance; point = a.sp; image = Source_image<FT>(w); }
   }
 
-  // Whether the rays of the window w, which sees C as `a` describes, are to
-  // be cut, and where: at the occupant's entry point, if the occupant is
-  // shorter at C and its source not one point with w's (closer than `near`).
-  template <class Window, class Comparison>
-  std::pair<bool, FT> barrier(const Apex_visibility<FT>& a, const Window& w, const Comparison& comparison,
-                              const FT& near) const
+  // Whether the rays of a window that sees C as `a` describes are to be
+  // cut, and where: at the occupant's entry point, if the occupant is
+  // shorter at C (and, the caller asks, its source not one point with the
+  // window's, see are_one_point: `image` is kept for that).
+  template <class Comparison>
+  std::pair<bool, FT> barrier(const Apex_visibility<FT>& a, const Comparison& comparison) const
   {
-    return std::make_pair(comparison.shorter(distance, a.distance) && !are_one_point(w, image, near, comparison),
-                          point);
+    return std::make_pair(comparison.shorter(distance, a.distance), point);
   }
 };
 

@@ -428,13 +428,16 @@ private:
     }
   }
 
+  // How close to a window's source a point of the frame of an edge `length`
+  // long is one with it (see let_an_end_beside_the_source_emit, are_one_point).
+  FT beside_the_source(const FT& length) const { return m_beside_the_source * length; }
   // The comparison of lengths computed in the frame of an edge `length` long.
   Margin_in_frame margin_in_frame(const FT& length) const { return Margin_in_frame{m_margin, m_rounding * length}; }
   // The tolerances of the windows compared on the edge of target.
   void set_frame_tolerances(Index target)
   {
     m_frame_tie = m_rounding * m_mesh.length[target];
-    m_frame_one_point = m_beside_the_source * m_mesh.length[target];
+    m_frame_one_point = beside_the_source(m_mesh.length[target]);
   }
 
   // ------------------------------------------------------------------
@@ -488,7 +491,7 @@ private:
       if(a.distance < best) { best = a.distance; separating_point = a.sp; best_window = i; }
       if(Rules::one_angle_one_split) m_state.occupants[h].occupy(a, w);
     }
-    Source_image<FT> best_image;   // of the best window, for the cuts below
+    Source_image<FT> best_image;
     if(best_window != null_index) {
       const Window& w = m_state.arena[best_window];
       best_image = Source_image<FT>(w);
@@ -496,16 +499,18 @@ private:
     }
     // Lengths to C, computed in the frame of AB, tie below 8 ulps of its length.
     const Margin_in_frame apex_margin = margin_in_frame(L);
-    const FT one_point = m_beside_the_source * L;
+    const FT one_point = beside_the_source(L);
     // One angle one split: the windows of a list cross the face together, so
     // the occupant is the shortest to C of those seen so far, this list's included.
     if(Rules::one_angle_one_split) {
       std::size_t k = 0;
       for(const std::pair<Index, Pencil>& e : m_visibility)
         if(e.second == Pencil::rays)
-          m_barrier.push_back(
-              m_state.occupants[h].barrier(m_apex[k++], m_state.arena[e.first], apex_margin, one_point));
+          m_barrier.push_back(m_state.occupants[h].barrier(m_apex[k++], apex_margin));
     }
+    // Whose source cuts the rays of the windows (a window of one point with
+    // it is not cut, see are_one_point): Rule 1's best window or the occupant.
+    const Source_image<FT>& cutter = Rules::one_angle_one_split ? m_state.occupants[h].image : best_image;
 
     const Index left_target = m_mesh.opposite_halfedge[hp], right_target = m_mesh.opposite_halfedge[hn];
     for(int side = 0; side < 2; ++side) {
@@ -536,8 +541,7 @@ private:
         const bool longer_at_C = Rules::one_angle_one_split ? m_barrier[k].first
                                                             : Rules::rule_1 && apex_margin.shorter(best, a.distance);
         const auto cut_at_S = [&](bool takes_rays) {
-          return longer_at_C && takes_rays
-                 && (Rules::one_angle_one_split || !are_one_point(w, best_image, one_point, apex_margin));
+          return longer_at_C && takes_rays && !are_one_point(w, cutter, one_point, apex_margin);
         };
         const FT& S = Rules::one_angle_one_split ? m_barrier[k].second : separating_point;
         std::size_t& pruned = Rules::one_angle_one_split ? m_stats->pruned_one_angle_one_split : m_stats->pruned_rule_1;
@@ -643,7 +647,7 @@ private:
     o.end_x = from_end ? FT(0) : o.length;
     o.min_length = m_relative_length_tolerance * o.length;
     o.rounding_length = m_mesh.is_measured_from_its_fine_end(target) ? FT(0) : o.length;
-    o.far_from_the_edge = FT(2) * m_beside_the_source * o.length;
+    o.far_from_the_edge = FT(2) * beside_the_source(o.length);
     o.input_a = fr.a;
     o.input_b = fr.b;
     m_output.clear();
@@ -714,7 +718,7 @@ private:
   void let_an_end_beside_the_source_emit(const Window& n, const FT& start_x, const FT& end_x, Index start_vertex,
                                          Index end_vertex, const FT& length)
   {
-    const FT near = m_beside_the_source * length;
+    const FT near = beside_the_source(length);
     if(-n.py > near) return;
     if(CGAL::abs(n.px - start_x) <= near) emit_also_from(start_vertex);
     if(CGAL::abs(n.px - end_x) <= near) emit_also_from(end_vertex);
@@ -836,7 +840,7 @@ private:
     std::size_t& trimmed = m_stats->pruned_edge_trimming;
     const FT L = m_mesh.length[target];
     const Margin_in_frame margin = margin_in_frame(L);
-    const FT one_point = m_beside_the_source * L;
+    const FT one_point = beside_the_source(L);
     if(!m_state.edge_windows.trim(n, target, m_mesh.opposite_halfedge[target], m_mesh.twin_offset(target), m_state.arena, margin,
                                   one_point, trimmed))
       return false;
