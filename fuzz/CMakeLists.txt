@@ -6,6 +6,8 @@
 #                      against bounds, components and Surface_mesh_shortest_path
 #   fuzz_flat_slivers  flat unit squares with slivers, needles, flaps and zero-length
 #                      edges -> every distance checked against the straight line
+#   fuzz_cone_slivers  squares in coordinate planes round a cone or saddle point, with
+#                      the same slivers -> every distance checked against the unfolding
 cmake_minimum_required(VERSION 3.14)
 project(Surface_mesh_vtp_geodesic_fuzz LANGUAGES CXX)
 
@@ -22,7 +24,7 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)   # the flags are set below
 find_package(CGAL REQUIRED)
 
 set(SMVG_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/..")
-foreach(target fuzz_read_mesh fuzz_random_mesh fuzz_flat_slivers)
+foreach(target fuzz_read_mesh fuzz_random_mesh fuzz_flat_slivers fuzz_cone_slivers)
   add_executable(${target} ${target}.cpp)
   target_include_directories(${target} PRIVATE "${SMVG_ROOT}/include" "${SMVG_ROOT}/examples/Surface_mesh_vtp_geodesic")
   target_link_libraries(${target} PRIVATE CGAL::CGAL)

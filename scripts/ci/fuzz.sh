@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# CI: builds the three libFuzzer targets of fuzz/ (clang, AddressSanitizer and
+# CI: builds the four libFuzzer targets of fuzz/ (clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer) in build-fuzz and runs each from its committed
 # corpus (fuzz/corpus/<target>, copied: new inputs do not go into the tree)
 # with the fixed seed SMVG_FUZZ_SEED (default 1) for a fixed number of inputs
-# (about a minute each on 2 cores; SMVG_FUZZ_SECONDS, default 120, caps the
-# time), so that CI explores the same inputs on every run: the long sessions
-# of fuzz/README.md are where new inputs are explored.  libFuzzer feeds the
-# operands of traced comparisons, heap pointers among them, back into its
-# mutations, so the targets run with address-space randomisation off
+# (about a minute each, two at a time on 2 cores; SMVG_FUZZ_SECONDS, default
+# 120, caps the time), so that CI explores the same inputs on every run: the
+# long sessions of fuzz/README.md are where new inputs are explored.  libFuzzer
+# feeds the operands of traced comparisons, heap pointers among them, back
+# into its mutations, so the targets run with address-space randomisation off
 # (setarch -R) and without rereading the corpus every second (-reload=0, whose
 # allocations depend on the time): with either left on, the same seed explored
 # different inputs from run to run.  Fails on any crash, sanitizer
@@ -24,26 +24,35 @@ if ! command -v "$cxx" >/dev/null; then
 fi
 cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER="$cxx" >/dev/null
 cmake --build build-fuzz -j2
-for target in fuzz_read_mesh fuzz_random_mesh fuzz_flat_slivers; do
-  # From the committed corpus, the first 80,000 inputs of seed 1 are green (the
-  # open findings of fuzz/README.md lie beyond).
-  runs=80000
-  if [ "$target" = fuzz_random_mesh ]; then runs=2000; fi   # each input runs SMSP too
-  if [ "$target" = fuzz_flat_slivers ]; then runs=4000; fi  # up to 40 propagations each
+# One target from its corpus; its log is printed when it fails.
+run_target() {
+  local target="$1" runs="$2" corpus log
   corpus="$(mktemp -d)"
-  trap 'rm -rf "$corpus"' EXIT
   cp -r "fuzz/corpus/$target/." "$corpus/"
   mkdir -p "build-fuzz/artifacts/$target"
-  echo "fuzz.sh: $target, $runs inputs from seed $seed and $(ls "$corpus" | wc -l) in the corpus"
   log="build-fuzz/$target.log"
   if ! setarch "$(uname -m)" -R "build-fuzz/$target" "$corpus" -seed="$seed" -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -reload=0 \
        -artifact_prefix="build-fuzz/artifacts/$target/" -print_final_stats=1 >"$log" 2>&1; then
+    rm -rf "$corpus"
     cat "$log"
     echo "fuzz.sh: $target failed; the input is in build-fuzz/artifacts/$target/" >&2
-    exit 1
+    return 1
   fi
-  grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb)" "$log" || tail -n 5 "$log"
   rm -rf "$corpus"
-  trap - EXIT
-done
+  echo "fuzz.sh: $target, $runs inputs from seed $seed and $(ls "fuzz/corpus/$target" | wc -l) in the corpus:" \
+       "$(grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb)" "$log" | tr '\n' ' ')"
+}
+# From the committed corpora, these first inputs of seed 1 are green (the
+# open findings of fuzz/README.md lie beyond); each target runs on one core,
+# so two run at a time.
+status=0
+run_target fuzz_read_mesh 80000 & a=$!
+run_target fuzz_random_mesh 2000 & b=$!     # each input runs SMSP too
+wait $a || status=1
+wait $b || status=1
+run_target fuzz_flat_slivers 4000 & a=$!    # up to 40 propagations each
+run_target fuzz_cone_slivers 4000 & b=$!
+wait $a || status=1
+wait $b || status=1
+[ "$status" = 0 ] || exit 1
 echo "fuzz.sh: no crash"
