@@ -11,6 +11,8 @@
 // pseudo-source at a saddle and windows crossing the folds between squares
 // are what the flat squares of fuzz_flat_slivers do not have.
 //
+// The source is a vertex or a point of a face (on its edges, at its corners).
+//
 // Oracle: unfolded round the origin, the squares of a chain are the
 // quadrants of the plane in turn, each cut to [-1, 1]^2, so a point's
 // unfolded position is its chart coordinates turned by a quarter turn per
@@ -71,20 +73,20 @@ Point_2 unfolded(const Point_2& q, int quarter_turns)
 
 const double pi = 3.14159265358979323846;
 
-double geodesic_distance(const Sliver_mesh& m, std::size_t s, std::size_t v)
+double geodesic_distance(const Sliver_mesh& m, const Place& p, const Place& q)
 {
-  const Point_2 a = m.at(s, m.home[s]), b = m.at(v, m.home[v]);
+  const Point_2 a = p.at, b = q.at;
   const double ra = std::hypot(a.x(), a.y()), rb = std::hypot(b.x(), b.y());
   double best = ra + rb;   // through the origin
   const int n = number_of_squares(m);
   const int turns[] = { 0, n, -n };
   for(int k = 0; k < (is_closed(m) ? 3 : 1); ++k) {
     // Directions in units of the unfolded angle, from square 0's first axis.
-    const int j = m.home[v] + turns[k];
-    const double angle_a = pi / 2 * m.home[s] + std::atan2(a.y(), a.x());
+    const int j = q.chart + turns[k];
+    const double angle_a = pi / 2 * p.chart + std::atan2(a.y(), a.x());
     const double angle_b = pi / 2 * j + std::atan2(b.y(), b.x());
     if(!(std::abs(angle_b - angle_a) < pi)) continue;
-    const Point_2 ua = unfolded(a, m.home[s]), ub = unfolded(b, j);
+    const Point_2 ua = unfolded(a, p.chart), ub = unfolded(b, j);
     best = (std::min)(best, std::hypot(ua.x() - ub.x(), ua.y() - ub.y()));
   }
   return best;
@@ -95,10 +97,17 @@ double geodesic_distance(const Sliver_mesh& m, std::size_t s, std::size_t v)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   FuzzedDataProvider in(data, size);
-  // The source first, while there are bytes: an input cut short would
-  // otherwise always take vertex 0, the origin, where nothing bends.
-  const std::uint16_t source = in.ConsumeIntegral<std::uint16_t>();
+  // The source first, while there are bytes (an input cut short would
+  // otherwise always take vertex 0, the origin, where nothing bends): a
+  // vertex, or a point of a face, on its edges and at its corners too.
+  const std::uint16_t pick = in.ConsumeIntegral<std::uint16_t>();
   const bool every_source = in.ConsumeBool();
+  Source source;
+  source.is_vertex = in.ConsumeBool();
+  if(!source.is_vertex) {
+    source.t = parameter(in);
+    source.u = parameter(in);
+  }
   const Chain& chain = chains[in.ConsumeIntegralInRange<std::size_t>(0, std::size(chains) - 1)];
   Sliver_mesh m;
   const std::size_t squares = chain.closed ? chain.axes.size() : chain.axes.size() - 1;
@@ -107,6 +116,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int k = in.ConsumeIntegralInRange<int>(1, 3);
   for(int c = 0; c < int(squares); ++c) add_grid(m, c, k, in);
   refine_and_place(m, in);
-  check(m, Target{ "fuzz_cone_slivers", geodesic_distance }, source % m.placed.size(), every_source, in);
+  if(source.is_vertex) source.vertex = pick % m.placed.size();
+  else source.face = pick % m.faces.size();
+  check(m, Target{ "fuzz_cone_slivers", geodesic_distance }, source, every_source, in);
   return 0;
 }

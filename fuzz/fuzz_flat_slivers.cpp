@@ -14,9 +14,9 @@ namespace {
 
 using namespace sliver_meshes;
 
-double straight_line(const Sliver_mesh& m, std::size_t s, std::size_t v)
+double straight_line(const Sliver_mesh&, const Place& a, const Place& b)
 {
-  return std::sqrt(CGAL::squared_distance(m.placed[s], m.placed[v]));
+  return std::sqrt(CGAL::squared_distance(a.placed, b.placed));
 }
 
 } // namespace
@@ -28,8 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   m.charts.push_back(Chart{ Axis{ 0, 1 }, Axis{ 1, 1 } });   // z = 0
   add_grid(m, 0, in.ConsumeIntegralInRange<int>(1, 4), in);
   refine_and_place(m, in);
-  const std::size_t first_source = in.ConsumeIntegralInRange<std::size_t>(0, m.placed.size() - 1);
+  Source source;
+  source.vertex = in.ConsumeIntegralInRange<std::size_t>(0, m.placed.size() - 1);
   const bool every_source = m.placed.size() <= 40 && in.ConsumeBool();
-  check(m, Target{ "fuzz_flat_slivers", straight_line }, first_source, every_source, in);
+  check(m, Target{ "fuzz_flat_slivers", straight_line }, source, every_source, in);
   return 0;
 }

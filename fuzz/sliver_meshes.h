@@ -346,11 +346,74 @@ inline void dump(const Sliver_mesh& m)
   dump_off(m, false);
 }
 
-// What a target checks against: the distance between two vertices.
+// Where a source or a vertex is: in a chart (exactly, for a vertex) and as
+// the library got it.
+struct Place
+{
+  Point_2 at;
+  int chart;
+  Point_3 placed;
+};
+
+inline Place place_of_vertex(const Sliver_mesh& m, std::size_t v) { return Place{ m.at(v, m.home[v]), m.home[v], m.placed[v] }; }
+
+// A source: a vertex, or the point of face `face` at t along its edge from
+// corner 0 to corner 1, then u of the way from there to corner 2 (u = 0: on
+// that edge, t = u = 0: at corner 0).
+struct Source
+{
+  bool is_vertex = true;
+  std::size_t vertex = 0, face = 0;
+  double t = 0, u = 0;
+
+  std::array<double, 3> weights() const { return { { (1 - t) * (1 - u), t * (1 - u), u } }; }
+  // Where the library puts the point, as documented: a coordinate up to the
+  // traits' barycentric_snapping_tolerance() is 0 (on an edge, at a corner).
+  std::array<double, 3> snapped_weights() const
+  {
+    const double tolerance = CGAL::Surface_mesh_vtp_geodesic_traits<K>::barycentric_snapping_tolerance();
+    std::array<double, 3> w = weights();
+    for(int pass = 0; pass < 2; ++pass) {
+      double sum = 0;
+      for(double& c : w) {
+        if(!(c > tolerance)) c = 0;
+        sum += c;
+      }
+      for(double& c : w) c /= sum;
+    }
+    return w;
+  }
+};
+
+inline Place place_of(const Sliver_mesh& m, const Source& s)
+{
+  if(s.is_vertex) return place_of_vertex(m, s.vertex);
+  const Triangle& f = m.faces[s.face];
+  const int c = m.face_chart[s.face];
+  const std::array<double, 3> w = s.snapped_weights();
+  double x = 0, y = 0, p[3] = { 0, 0, 0 };
+  for(int k = 0; k < 3; ++k) {
+    const Point_2 q = m.at(f[k], c);
+    x += w[k] * q.x();
+    y += w[k] * q.y();
+    for(int i = 0; i < 3; ++i) p[i] += w[k] * m.placed[f[k]][i];
+  }
+  return Place{ Point_2(x, y), c, Point_3(p[0], p[1], p[2]) };
+}
+
+inline void describe(const Source& s, const Sliver_mesh& m)
+{
+  if(s.is_vertex) std::fprintf(stderr, "source: vertex %zu", s.vertex);
+  else
+    std::fprintf(stderr, "source: face %zu (%zu %zu %zu) at t = %.17g, u = %.17g", s.face, m.faces[s.face][0],
+                 m.faces[s.face][1], m.faces[s.face][2], s.t, s.u);
+}
+
+// What a target checks against: the distance between two places.
 struct Target
 {
   const char* name;
-  double (*distance)(const Sliver_mesh& m, std::size_t s, std::size_t v);
+  double (*distance)(const Sliver_mesh& m, const Place& a, const Place& b);
 };
 
 // A documented refusal skips the input (or the path); anything else is a finding.
@@ -370,24 +433,50 @@ inline void take_refusal(const std::exception& e, const Sliver_mesh& m, const Ta
   std::abort();
 }
 
-// Every vertex's distance from the source (from each source) is the target's.
+template <class Geodesic>
+void add_source(Geodesic& geodesic, const Mesh& mesh, const Sliver_mesh& m, const Source& s)
+{
+  if(s.is_vertex) {
+    geodesic.add_source(vertex_descriptor(Mesh::size_type(s.vertex)));
+    return;
+  }
+  // The weights in the order of barycentric coordinates: from the source of halfedge(f) on.
+  const Mesh::Face_index f(Mesh::size_type(s.face));
+  const std::array<double, 3> w = s.weights();
+  std::array<double, 3> b{ { 0, 0, 0 } };
+  int k = 0;
+  for(const Mesh::Halfedge_index h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+    const std::size_t v = mesh.source(h);
+    b[k++] = w[std::find(m.faces[s.face].begin(), m.faces[s.face].end(), v) - m.faces[s.face].begin()];
+  }
+  geodesic.add_source(f, b);
+}
+
+// Every vertex's distance from the source (from every vertex, with
+// `every_source`) is the target's.
 template <class Rules>
-void expect_distances(const Mesh& mesh, const Sliver_mesh& m, const Target& target, std::size_t first_source,
+void expect_distances(const Mesh& mesh, const Sliver_mesh& m, const Target& target, const Source& first_source,
                       bool every_source, double tolerance)
 {
   const std::size_t n = m.placed.size();
+  std::vector<Source> sources(1, first_source);
+  if(every_source) {
+    sources.assign(n, Source());
+    for(std::size_t v = 0; v < n; ++v) sources[v].vertex = v;
+  }
   CGAL::Surface_mesh_vtp_geodesic<Mesh, CGAL::Surface_mesh_vtp_geodesic_traits<K, Rules> > geodesic(mesh);
-  for(std::size_t s = every_source ? 0 : first_source; s < (every_source ? n : first_source + 1); ++s) {
+  for(const Source& s : sources) {
     geodesic.clear_sources();
-    geodesic.add_source(vertex_descriptor(Mesh::size_type(s)));
+    add_source(geodesic, mesh, m, s);
     geodesic.propagate(smvg::parameters::record_windows(false));
     for(std::size_t v = 0; v < n; ++v) {
       const double d = geodesic.distance(vertex_descriptor(Mesh::size_type(v)));
-      const double e = target.distance(m, s, v);
+      const double e = target.distance(m, place_of(m, s), place_of_vertex(m, v));
       if(!(std::abs(d - e) <= tolerance)) {   // NaN and +infinity fail too
         dump(m);
-        std::fprintf(stderr, "source: vertex %zu, rules: %s\n%s: vertex %zu at %.17g, the closed form %.17g "
-                             "(relative error %.3g, tolerance %.3g)\n", s, Rules::name(), target.name, v, d, e,
+        describe(s, m);
+        std::fprintf(stderr, ", rules: %s\n%s: vertex %zu at %.17g, the closed form %.17g "
+                             "(relative error %.3g, tolerance %.3g)\n", Rules::name(), target.name, v, d, e,
                      std::abs(d - e) / e, tolerance);
         std::abort();
       }
@@ -397,11 +486,13 @@ void expect_distances(const Mesh& mesh, const Sliver_mesh& m, const Target& targ
 
 // The shortest path from every vertex to the source: from the vertex to the
 // source, and the target's distance long.
-inline void expect_paths(const Mesh& mesh, const Sliver_mesh& m, const Target& target, std::size_t source, double tolerance)
+inline void expect_paths(const Mesh& mesh, const Sliver_mesh& m, const Target& target, const Source& source,
+                         double tolerance)
 {
   CGAL::Surface_mesh_vtp_geodesic<Mesh> geodesic(mesh);
-  geodesic.add_source(vertex_descriptor(Mesh::size_type(source)));
+  add_source(geodesic, mesh, m, source);
   geodesic.propagate();
+  const Place at_source = place_of(m, source);
   for(std::size_t v = 0; v < m.placed.size(); ++v) {
     std::vector<Point_3> path;
     try {
@@ -412,21 +503,24 @@ inline void expect_paths(const Mesh& mesh, const Sliver_mesh& m, const Target& t
     }
     double length = 0;
     for(std::size_t i = 1; i < path.size(); ++i) length += std::sqrt(CGAL::squared_distance(path[i - 1], path[i]));
-    const double e = target.distance(m, source, v);
-    if(path.empty() || path.front() != m.placed[v] || path.back() != m.placed[source] ||
-       !(std::abs(length - e) <= tolerance + 1e-10 * e)) {
+    const double e = target.distance(m, at_source, place_of_vertex(m, v));
+    // A vertex source is where the path ends; a point of a face, to rounding.
+    const bool at_the_source = !path.empty() && (source.is_vertex ? path.back() == m.placed[source.vertex]
+                                                                  : !(std::sqrt(CGAL::squared_distance(path.back(), at_source.placed)) > tolerance));
+    if(path.empty() || path.front() != m.placed[v] || !at_the_source || !(std::abs(length - e) <= tolerance + 1e-10 * e)) {
       dump(m);
-      std::fprintf(stderr, "source: vertex %zu, rules: %s\n%s: the path from vertex %zu (%zu points) is %.17g "
-                           "long, the closed form %.17g\n", source, smvg::Vtp_pruning::name(), target.name, v,
+      describe(source, m);
+      std::fprintf(stderr, ", rules: %s\n%s: the path from vertex %zu (%zu points) is %.17g "
+                           "long, the closed form %.17g\n", smvg::Vtp_pruning::name(), target.name, v,
                    path.size(), length, e);
       std::abort();
     }
   }
 }
 
-// The checks of one input, on the mesh the input built, from vertex
-// `first_source` (from every vertex, if `every_source` and there are at most 40).
-inline void check(const Sliver_mesh& m, const Target& target, std::size_t first_source, bool every_source,
+// The checks of one input, on the mesh the input built, from `first_source`
+// (from every vertex too, if `every_source` and there are at most 40).
+inline void check(const Sliver_mesh& m, const Target& target, const Source& first_source, bool every_source,
                   FuzzedDataProvider& in)
 {
   every_source = every_source && m.placed.size() <= 40;
