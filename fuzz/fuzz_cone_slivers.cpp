@@ -20,8 +20,8 @@
 // pi apart the geodesic is the straight line in the unfolding (the quadrants
 // between them, cut to [-1, 1]^2, hold the segment); otherwise, and as a
 // bound always, it runs through the origin, |p| + |q|.  Around a closed
-// chain both ways are tried; borders are convex, so no geodesic bends at
-// a border vertex.
+// chain both ways are tried.  Away from the origin the borders are convex
+// (corners of pi / 2 and pi), so no geodesic bends at another border vertex.
 
 #include "sliver_meshes.h"
 
@@ -81,7 +81,7 @@ double geodesic_distance(const Sliver_mesh& m, const Place& p, const Place& q)
   const int n = number_of_squares(m);
   const int turns[] = { 0, n, -n };
   for(int k = 0; k < (is_closed(m) ? 3 : 1); ++k) {
-    // Directions in units of the unfolded angle, from square 0's first axis.
+    // The directions of the two points in the unfolding, from square 0's first axis.
     const int j = q.chart + turns[k];
     const double angle_a = pi / 2 * p.chart + std::atan2(a.y(), a.x());
     const double angle_b = pi / 2 * j + std::atan2(b.y(), b.x());

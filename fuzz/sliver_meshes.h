@@ -30,20 +30,20 @@
 //     u = 0, u = 1, v = 0 or v = 1 of its chart (kept exactly by interpolation).
 // Optionally the surface is then moved rigidly out of the coordinate planes.
 //
-// The checks: every vertex's distance from a source vertex (from every
-// vertex, on a bit, for up to 40 vertices; with the default rules or, on a
-// byte left over, those of Chen and Han, MMP or VTP-Trimming) must be the
-// target's closed form to 1e-12 of the bounding box's diagonal: the
-// documented limit of double, a few ulps of an edge's length across needles
-// (README, "the limit of double"), is well inside.  With the default rules,
-// the shortest path from every vertex to the first source is traced too: it
-// must run from the vertex to the source and be that long, to that
-// tolerance and the 1e-10 of its length the library allows a path.  The
-// library may refuse a mesh only as documented: an edge too short to square
-// (std::invalid_argument) or a distance below the straight line
-// (std::runtime_error, "more precision"); the input is then skipped; and a
-// path only with "could not be traced back", the vertex then skipped
-// (SMVG_FUZZ_REFUSALS=1 prints each refusal).
+// The checks: every vertex's distance from the source, a vertex or a point
+// of a face (from every vertex too, on a bit, for up to 40 vertices; with
+// the default rules or, on a byte left over, those of Chen and Han, MMP or
+// VTP-Trimming) must be the target's closed form to 1e-12 of the bounding
+// box's diagonal: the documented limit of double, a few ulps of an edge's
+// length across needles (README, "the limit of double"), is well inside.
+// With the default rules, the shortest path from every vertex to the first
+// source is traced too: it must run from the vertex to the source and be
+// that long, to that tolerance and the 1e-10 of its length the library
+// allows a path.  The library may refuse a mesh only as documented: an edge
+// too short to square (std::invalid_argument) or a distance below the
+// straight line (std::runtime_error, "more precision"); the input is then
+// skipped; and a path only with "could not be traced back", the vertex then
+// skipped (SMVG_FUZZ_REFUSALS=1 prints each refusal).
 
 #ifndef SMVG_FUZZ_SLIVER_MESHES_H
 #define SMVG_FUZZ_SLIVER_MESHES_H
