@@ -297,7 +297,12 @@ inline void refine_and_place(Sliver_mesh& m, FuzzedDataProvider& in)
       const double t = parameter(in);
       split_face(m, f, corner, t, parameter(in));
     } else if(op == 2) flip(m, f, corner);
-    else glue_flap(m, in.ConsumeIntegral<std::uint16_t>(), parameter(in));
+    else {
+      // Two reads, in this order (as arguments their order is unspecified:
+      // g++ and clang decoded the same input into different meshes).
+      const std::uint16_t edge = in.ConsumeIntegral<std::uint16_t>();
+      glue_flap(m, edge, parameter(in));
+    }
   }
   m.placed = m.points;
   m.moved = in.ConsumeBool();
