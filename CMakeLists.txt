@@ -14,6 +14,10 @@ option(SMVG_BUILD_TESTS "Build the tests (needs GoogleTest and Eigen)" ${SMVG_TO
 option(SMVG_BUILD_EXAMPLES "Build the examples and the command-line tool" ${SMVG_TOP_LEVEL})
 option(SMVG_BUILD_BENCHMARK "Build the benchmark (needs Eigen, for Heat_method_3)" ${SMVG_TOP_LEVEL})
 option(SMVG_BUILD_PYTHON "Build the Python module vtp_geodesic (needs pybind11: skipped with a message without it)" ${SMVG_TOP_LEVEL})
+# Off (scripts/ci/sanitizers.sh): the tool runs the rule sets vtp and
+# approximation with the default merger and wavefront only, and refuses the
+# others; it compiles in a sixth of the time.
+option(SMVG_TOOL_VARIANTS "Build the command-line tool with every rule set, merger and wavefront" ON)
 
 if(SMVG_TOP_LEVEL)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -6,4 +6,4 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 cd build
 ctest -L unit --output-on-failure -j2
-ctest -L extended --output-on-failure
+ctest -L extended --output-on-failure -j2

@@ -7,6 +7,9 @@ if(SMVG_BUILD_EXAMPLES)
   smvg_use_tbb(vtp_geodesic_distances)   # --batch-sources on every core
   target_compile_definitions(vtp_geodesic_distances PRIVATE
     SMVG_DEFAULT_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/elephant.off")
+  if(NOT SMVG_TOOL_VARIANTS)
+    target_compile_definitions(vtp_geodesic_distances PRIVATE SMVG_TOOL_WITHOUT_VARIANTS)
+  endif()
 
   # The examples need no compile definition: each finds its default mesh
   # itself (see default_mesh.h), and runs under ctest with it.

@@ -43,6 +43,8 @@
 //                     unless --approximate says otherwise)
 // --merge M           the secondary merger: order-free (default, VTP) or order-preserving (OPVTP)
 // --management W      the wavefront: vertex (default, VTP) or face (FTP)
+//                     (a tool built with CMake's SMVG_TOOL_VARIANTS=OFF runs vtp and
+//                     approximation with the default merger and wavefront only)
 // --kernel N          the number type and traits: epick (default), simple-cartesian,
 //                     filtered (interval comparisons), long-double, mpfr (512-bit
 //                     CGAL::Gmpfr, slow: a reference for the others); all but epick
@@ -907,6 +909,17 @@ Run run_with_merge(const Options& options)
 
 Run run_with_rules(const Options& options)
 {
+#ifdef SMVG_TOOL_WITHOUT_VARIANTS
+  // CMake's SMVG_TOOL_VARIANTS=OFF (the sanitizer job): 6 instantiations of
+  // run() instead of 36, a sixth of the compile time.  The other rule sets,
+  // mergers and wavefronts run under the sanitizers in test_rule_sets.
+  if(options.rules == "approximation" && options.merge == "order-free" && options.management == "vertex")
+    return epick_run<vtp::Mmp_approximation, vtp::Order_free_merge, vtp::Vertex_sorted_management>();
+  if(options.rules != "vtp" || options.merge != "order-free" || options.management != "vertex")
+    fail("this build of the tool (SMVG_TOOL_VARIANTS=OFF) runs the rule sets vtp and approximation, "
+         "with the default merger and wavefront, only");
+  return epick_run<vtp::Vtp_pruning, vtp::Order_free_merge, vtp::Vertex_sorted_management>();
+#else
   if(options.rules == "chen-han") return run_with_merge<vtp::Chen_han_pruning>(options);
   if(options.rules == "mmp") return run_with_merge<vtp::Mmp_trimming>(options);
   if(options.rules == "trimming") return run_with_merge<vtp::Vtp_trimming>(options);
@@ -915,6 +928,7 @@ Run run_with_rules(const Options& options)
   if(options.rules == "no-rules-2-3") return run_with_merge<vtp::Without_rules_2_3_pruning>(options);
   if(options.rules == "approximation") return run_with_merge<vtp::Mmp_approximation>(options);
   return run_with_merge<vtp::Vtp_pruning>(options);
+#endif
 }
 
 // The run of the chosen traits.

@@ -94,6 +94,11 @@ if(TARGET vtp_geodesic_distances)
                      good_run good_run_stdout good_run_cgal_mesh good_run_face_source_at_vertex good_run_targets point_to_point approximate
                      rules_unknown good_run_rule_sets kernel_unknown good_run_kernels
                      batch_options good_run_batch batch_progress)
+  if(NOT SMVG_TOOL_VARIANTS)
+    # The tool has no variants: it must say so (see SMVG_TOOL_VARIANTS).
+    list(REMOVE_ITEM SMVG_CLI_CASES good_run_rule_sets)
+    list(APPEND SMVG_CLI_CASES variants_not_built)
+  endif()
   foreach(input ${SMVG_REFUSED_INPUTS})
     list(APPEND SMVG_CLI_CASES refuse_${input})
   endforeach()

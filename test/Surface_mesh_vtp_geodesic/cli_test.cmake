@@ -490,6 +490,16 @@ elseif(CASE STREQUAL "good_run_rule_sets")
       expect_same_distances("${WORK_DIR}/default.txt" "${WORK_DIR}/${rules}.txt" 1e-12)
     endforeach()
   endforeach()
+elseif(CASE STREQUAL "variants_not_built")
+  # A tool built with SMVG_TOOL_VARIANTS=OFF refuses what it was built without, and runs the rest.
+  foreach(args "--rules;chen-han" "--rules;mmp" "--merge;order-preserving" "--management;face"
+               "--rules;approximation;--management;face")
+    expect_refusal("this build of the tool \\(SMVG_TOOL_VARIANTS=OFF\\) runs the rule sets vtp and approximation, with the default merger and wavefront, only"
+                   "${tetrahedron}" ${args})
+  endforeach()
+  expect_success("${tetrahedron}" --rules vtp --merge order-free --management vertex --output "${WORK_DIR}/vtp.txt")
+  expect_success("${tetrahedron}" --rules approximation --approximate 0 --output "${WORK_DIR}/approximation.txt")
+  expect_same_distances("${WORK_DIR}/vtp.txt" "${WORK_DIR}/approximation.txt" 0)
 elseif(CASE STREQUAL "kernel_unknown")
   expect_failure("${tetrahedron}" --kernel doubles)
   expect_failure("${tetrahedron}" --kernel mpfr --rules chen-han)
