@@ -16,7 +16,7 @@ option(SMVG_BUILD_BENCHMARK "Build the benchmark (needs Eigen, for Heat_method_3
 option(SMVG_BUILD_PYTHON "Build the Python module vtp_geodesic (needs pybind11: skipped with a message without it)" ${SMVG_TOP_LEVEL})
 # Off (scripts/ci/sanitizers.sh): the tool runs the rule sets vtp and
 # approximation with the default merger and wavefront only, and refuses the
-# others; it compiles in a sixth of the time.
+# others; it compiles in a quarter of the time (ASan: 103 s for 384 s).
 option(SMVG_TOOL_VARIANTS "Build the command-line tool with every rule set, merger and wavefront" ON)
 
 if(SMVG_TOP_LEVEL)

@@ -911,7 +911,7 @@ Run run_with_rules(const Options& options)
 {
 #ifdef SMVG_TOOL_WITHOUT_VARIANTS
   // CMake's SMVG_TOOL_VARIANTS=OFF (the sanitizer job): 6 instantiations of
-  // run() instead of 36, a sixth of the compile time.  The other rule sets,
+  // run() instead of 36, a quarter of the compile time.  The other rule sets,
   // mergers and wavefronts run under the sanitizers in test_rule_sets.
   if(options.rules == "approximation" && options.merge == "order-free" && options.management == "vertex")
     return epick_run<vtp::Mmp_approximation, vtp::Order_free_merge, vtp::Vertex_sorted_management>();
