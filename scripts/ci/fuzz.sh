@@ -3,7 +3,7 @@
 # UndefinedBehaviorSanitizer) in build-fuzz and runs each from its committed
 # corpus (fuzz/corpus/<target>, copied: new inputs do not go into the tree)
 # with the fixed seed SMVG_FUZZ_SEED (default 1) for a fixed number of inputs
-# (about a minute each, two at a time on 2 cores; SMVG_FUZZ_SECONDS, default
+# (about a minute each, in two queues on 2 cores; SMVG_FUZZ_SECONDS, default
 # 120, caps the time), so that CI explores the same inputs on every run: the
 # long sessions of fuzz/README.md are where new inputs are explored.  libFuzzer
 # feeds the operands of traced comparisons, heap pointers among them, back
@@ -42,16 +42,19 @@ run_target() {
   echo "fuzz.sh: $target, $runs inputs from seed $seed and $(ls "fuzz/corpus/$target" | wc -l) in the corpus:" \
        "$(grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb)" "$log" | tr '\n' ' ')"
 }
-# From the committed corpora, these first inputs of seed 1 are green (the
-# open findings of fuzz/README.md lie beyond); each target runs on one core,
-# so two run at a time.
+# From the committed corpora, these first inputs of seed 1 are green.  Each
+# target runs on one core: two queues, one per core, balanced on measured
+# times (2 cores, 2026-12-25: fuzz_read_mesh 67 s and fuzz_cone_slivers 53 s;
+# fuzz_flat_slivers 78 s and fuzz_random_mesh 13 s for 2,000 inputs, so
+# 4,000 here): 2 minutes, where the same runs in two pairs took 2.4.
+queue() {
+  local status=0
+  while [ $# -gt 0 ]; do run_target "$1" "$2" || status=1; shift 2; done
+  return $status
+}
 status=0
-run_target fuzz_read_mesh 80000 & a=$!
-run_target fuzz_random_mesh 2000 & b=$!     # each input runs SMSP too
-wait $a || status=1
-wait $b || status=1
-run_target fuzz_flat_slivers 4000 & a=$!    # up to 40 propagations each
-run_target fuzz_cone_slivers 4000 & b=$!
+queue fuzz_read_mesh 80000 fuzz_cone_slivers 4000 & a=$!
+queue fuzz_flat_slivers 4000 fuzz_random_mesh 4000 & b=$!   # up to 40 propagations each; SMSP runs on each random mesh
 wait $a || status=1
 wait $b || status=1
 [ "$status" = 0 ] || exit 1
