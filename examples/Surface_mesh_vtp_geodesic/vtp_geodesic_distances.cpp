@@ -443,6 +443,11 @@ Options parse(int argc, char** argv)
   if((o.isolines > 0) != (o.given.count("--isolines-output") > 0)) fail("--isolines and --isolines-output go together");
   if(o.kernel != "epick" && (o.rules != "vtp" || o.merge != "order-free" || o.management != "vertex"))
     fail("--kernel " + o.kernel + " runs the default rule set, merger and wavefront only");
+#ifdef SMVG_TOOL_WITHOUT_VARIANTS
+  if((o.rules != "vtp" && o.rules != "approximation") || o.merge != "order-free" || o.management != "vertex")
+    fail("this build of the tool (SMVG_TOOL_VARIANTS=OFF) runs the rule sets vtp and approximation, "
+         "with the default merger and wavefront, only");
+#endif
   return o;
 }
 
@@ -911,13 +916,11 @@ Run run_with_rules(const Options& options)
 {
 #ifdef SMVG_TOOL_WITHOUT_VARIANTS
   // CMake's SMVG_TOOL_VARIANTS=OFF (the sanitizer job): 6 instantiations of
-  // run() instead of 36, a quarter of the compile time.  The other rule sets,
-  // mergers and wavefronts run under the sanitizers in test_rule_sets.
-  if(options.rules == "approximation" && options.merge == "order-free" && options.management == "vertex")
+  // run() instead of 36, a quarter of the compile time; parse() refused
+  // the rest.  The other rule sets, mergers and wavefronts run under the
+  // sanitizers in test_rule_sets.
+  if(options.rules == "approximation")
     return epick_run<vtp::Mmp_approximation, vtp::Order_free_merge, vtp::Vertex_sorted_management>();
-  if(options.rules != "vtp" || options.merge != "order-free" || options.management != "vertex")
-    fail("this build of the tool (SMVG_TOOL_VARIANTS=OFF) runs the rule sets vtp and approximation, "
-         "with the default merger and wavefront, only");
   return epick_run<vtp::Vtp_pruning, vtp::Order_free_merge, vtp::Vertex_sorted_management>();
 #else
   if(options.rules == "chen-han") return run_with_merge<vtp::Chen_han_pruning>(options);
