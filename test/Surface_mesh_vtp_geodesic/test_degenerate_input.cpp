@@ -641,6 +641,39 @@ TEST(Zero_area_faces, paths_beyond_slivers_are_traced_the_distance_long)
   }
 }
 
+// Found by fuzz_cone_slivers: a cone where vertices 6 and 17-45 are 30
+// copies of one point, a chain of zero-length edges in needles to vertices 0
+// and 4, 0.035 from the source 8; only copy 17 has faces of positive area.
+// The copies' windows cross each edge of the needles ulps apart, one
+// crossing per copy: the search took each for a way of its own, spent its
+// budget on their orders and refused the paths from every copy but 17, and
+// from 4 and 46 beyond them (31 of 49).  Crossings of an edge that close are
+// now one way.  The copies at both ends of the chain and amid it, and the
+// vertices beyond them:
+TEST(Zero_area_faces, paths_along_a_chain_of_copies_found_by_fuzzing)
+{
+  Mesh m;
+  const std::string name = "cone_with_a_chain_of_copies_fuzzed.off";
+  ASSERT_EQ(load_triangle_mesh(std::string(SMVG_TEST_DATA_DIR) + "/inputs/" + name, m), Load_status::ok);
+  const double tol = 1e-12 * bbox_diagonal(m);
+  const vertex_descriptor s(8);
+  Geodesic g(m);
+  g.add_source(s);
+  g.propagate();
+  for(int i : {18, 31, 45, 6, 4, 46, 0}) {
+    const vertex_descriptor v(i);
+    Path_points path{g, m, {}, {}};
+    ASSERT_NO_THROW(g.shortest_path_sequence_to_source_points(v, path)) << "vertex " << i;
+    ASSERT_FALSE(path.points.empty()) << "vertex " << i;
+    EXPECT_EQ(path.points.front(), m.point(v)) << "vertex " << i;
+    EXPECT_EQ(path.points.back(), m.point(s)) << "vertex " << i;
+    for(std::size_t k = 1; k < path.points.size(); ++k)
+      EXPECT_TRUE(on_a_common_face(m, path.points[k - 1], path.faces[k - 1], path.points[k], path.faces[k], tol))
+        << "vertex " << i << ": points " << k - 1 << " and " << k;
+    EXPECT_NEAR(polyline_length(path.points), g.distance(v), 1e-12 * g.distance(v)) << "vertex " << i;
+  }
+}
+
 // Seven vertices along one line, joined by needles whose heights are folds
 // of rounding size: vertex 45 lies only in three of them, and its corners
 // at its neighbours on the line are about 1e-15 wide.  Those neighbours,

@@ -59,20 +59,31 @@ Path_event<FT> source_event(const Surface_distance_field<FT>& field, Index v)
 
 // A vertex, or a crossing of an edge, reached through several faces is one
 // way on, not several forks: of the terms that lead there, the smallest
-// (the first of equal ones) stays, at the place of the first.  By sorting
-// (`order` is scratch): a cluster of copies of one point holds thousands of
-// terms, which erasing pair by pair moved about quadratically.
-template <class Term>
-void keep_one_term_per_way(std::vector<Term>& terms, std::vector<std::size_t>& order)
+// (the first of equal ones) stays, at the place of the first.  Crossings of
+// one edge within `near(halfedge)` of the first of them are one point: the
+// copies of a point send windows that cross an edge ulps apart, as many as
+// there are copies, and a search that took each for a way of its own spent
+// its budget on their orders.  By sorting (`order` is scratch): a cluster of
+// copies holds thousands of terms, which erasing pair by pair moved about
+// quadratically.
+template <class Term, class Near>
+void keep_one_term_per_way(std::vector<Term>& terms, std::vector<std::size_t>& order, const Near& near)
 {
   typedef typename std::remove_reference<decltype(terms[0].witness)>::type Witness;
+  typedef decltype(terms[0].witness.crossing) FT;
   const auto way = [&terms](std::size_t i) {
     const Witness& w = terms[i].witness;
     // Only vertices and crossings are ways shared: any other term (and a
     // crossing that is not a number, which must not reach the sort) is its own.
-    if(w.kind == Witness::Kind::vertex) return std::make_tuple(0, std::size_t(w.vertex), decltype(w.crossing)(0));
+    if(w.kind == Witness::Kind::vertex) return std::make_tuple(0, std::size_t(w.vertex), FT(0));
     if(w.kind == Witness::Kind::window && w.crossing == w.crossing) return std::make_tuple(1, std::size_t(w.halfedge), w.crossing);
-    return std::make_tuple(2, i, decltype(w.crossing)(0));
+    return std::make_tuple(2, i, FT(0));
+  };
+  // Whether the term at i, sorted after `first`, is the same way.
+  const auto same_way = [&](std::size_t first, std::size_t i) {
+    const auto a = way(first), b = way(i);
+    if(std::get<0>(a) != std::get<0>(b) || std::get<1>(a) != std::get<1>(b)) return false;
+    return std::get<0>(a) != 1 || !(std::get<2>(b) - std::get<2>(a) > near(terms[i].witness.halfedge));
   };
   order.resize(terms.size());
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -80,7 +91,7 @@ void keep_one_term_per_way(std::vector<Term>& terms, std::vector<std::size_t>& o
   std::vector<bool> kept(terms.size(), false);
   for(std::size_t a = 0; a < order.size();) {
     std::size_t b = a + 1, best = order[a];
-    for(; b < order.size() && way(order[b]) == way(order[a]); ++b)
+    for(; b < order.size() && same_way(order[a], order[b]); ++b)
       if(terms[order[b]].witness.value < terms[best].witness.value) best = order[b];
     if(best != order[a]) terms[order[a]] = terms[best];   // order[a] is the group's first place
     kept[order[a]] = true;
@@ -208,7 +219,7 @@ Walk_outcome walk_to_a_source(const Surface_distance_field<FT>& field, Index f, 
                   }), terms.end());
     }
     if(terms.empty()) return false;
-    keep_one_term_per_way(terms, by_way);
+    keep_one_term_per_way(terms, by_way, [&](Index h) { return FT(relative_vertex_snapping_tolerance()) * mesh.length[h]; });
     std::size_t best = 0;
     for(std::size_t i = 1; i < terms.size(); ++i)
       if(field.replaces(terms[i].witness.value, terms[i].witness.zero_step, terms[best].witness)) best = i;
