@@ -233,7 +233,13 @@ public:
   void for_each_term_at_vertex(Index v, const std::vector<Index>& skipped, const Cutoff& cutoff,
                                const Visit& visit) const
   {
+    // A face is searched once: around a point with copies, the faces holding
+    // it are reached from each zero-area face at it (half the searches were
+    // repeats on a chain of 30 copies).
+    std::vector<Index> searched;
     auto search = [&](Index g, const Barycentric& b) {
+      if(std::find(searched.begin(), searched.end(), g) != searched.end()) return;
+      searched.push_back(g);
       for_each_term_in_face(g, b, null_index, v, skipped, cutoff, [&](const Witness& w) { visit(w, g); });
     };
     for(Index c = m_mesh.corner_begin[v]; c < m_mesh.corner_begin[v + 1]; ++c) {
