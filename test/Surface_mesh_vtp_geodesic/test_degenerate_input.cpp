@@ -608,6 +608,29 @@ bool on_a_common_face(const Mesh& m, const Point_3& p, const std::vector<face_de
   return false;
 }
 
+// The path from v traced back to the vertex source s: it starts at v, ends
+// at s, runs from point to point on a common face (to tol), and is the
+// distance long to within `length_tol`.
+void expect_traced_path(Geodesic& g, const Mesh& m, vertex_descriptor s, vertex_descriptor v, double tol,
+                        double length_tol, const std::string& name)
+{
+  const std::string what = name + ", from vertex " + std::to_string(std::size_t(s)) + " to " + std::to_string(std::size_t(v));
+  Path_points path{g, m, {}, {}};
+  try {
+    g.shortest_path_sequence_to_source_points(v, path);
+  } catch(const std::runtime_error& e) {
+    ADD_FAILURE() << what << ": " << e.what();
+    return;
+  }
+  ASSERT_FALSE(path.points.empty()) << what;
+  EXPECT_EQ(path.points.front(), m.point(v)) << what;
+  EXPECT_EQ(path.points.back(), m.point(s)) << what;
+  for(std::size_t i = 1; i < path.points.size(); ++i)
+    EXPECT_TRUE(on_a_common_face(m, path.points[i - 1], path.faces[i - 1], path.points[i], path.faces[i], tol))
+      << what << ": points " << i - 1 << " and " << i;
+  EXPECT_NEAR(polyline_length(path.points), g.distance(v), length_tol) << what;
+}
+
 TEST(Zero_area_faces, paths_beyond_slivers_are_traced_the_distance_long)
 {
   for(const char* name : { "flat_square_with_slivers_37.off", "flat_square_with_a_needle_fan_35.off",
@@ -620,23 +643,8 @@ TEST(Zero_area_faces, paths_beyond_slivers_are_traced_the_distance_long)
       Geodesic g(m);
       g.add_source(s);
       g.propagate();
-      for(vertex_descriptor v : vertices(m)) {
-        Path_points path{g, m, {}, {}};
-        try {
-          g.shortest_path_sequence_to_source_points(v, path);
-        } catch(const std::runtime_error& e) {
-          ADD_FAILURE() << name << ", from vertex " << s << " to " << v << ": " << e.what();
-          continue;
-        }
-        ASSERT_FALSE(path.points.empty());
-        EXPECT_EQ(path.points.front(), m.point(v)) << name << ", from vertex " << s << " to " << v;
-        EXPECT_EQ(path.points.back(), m.point(s)) << name << ", from vertex " << s << " to " << v;
-        for(std::size_t i = 1; i < path.points.size(); ++i)
-          EXPECT_TRUE(on_a_common_face(m, path.points[i - 1], path.faces[i - 1], path.points[i], path.faces[i], tol))
-            << name << ", from vertex " << s << " to " << v << ": points " << i - 1 << " and " << i;
-        // The library refuses a path longer than its distance by 1e-10 of it.
-        EXPECT_NEAR(polyline_length(path.points), g.distance(v), 1e-10) << name << ", from vertex " << s << " to " << v;
-      }
+      // The library refuses a path longer than its distance by 1e-10 of it.
+      for(vertex_descriptor v : vertices(m)) expect_traced_path(g, m, s, v, tol, 1e-10, name);
     }
   }
 }
@@ -662,15 +670,7 @@ TEST(Zero_area_faces, paths_along_a_chain_of_copies_found_by_fuzzing)
   g.propagate();
   for(int i : {18, 31, 45, 6, 4, 46, 0}) {
     const vertex_descriptor v(i);
-    Path_points path{g, m, {}, {}};
-    ASSERT_NO_THROW(g.shortest_path_sequence_to_source_points(v, path)) << "vertex " << i;
-    ASSERT_FALSE(path.points.empty()) << "vertex " << i;
-    EXPECT_EQ(path.points.front(), m.point(v)) << "vertex " << i;
-    EXPECT_EQ(path.points.back(), m.point(s)) << "vertex " << i;
-    for(std::size_t k = 1; k < path.points.size(); ++k)
-      EXPECT_TRUE(on_a_common_face(m, path.points[k - 1], path.faces[k - 1], path.points[k], path.faces[k], tol))
-        << "vertex " << i << ": points " << k - 1 << " and " << k;
-    EXPECT_NEAR(polyline_length(path.points), g.distance(v), 1e-12 * g.distance(v)) << "vertex " << i;
+    expect_traced_path(g, m, s, v, tol, 1e-12 * g.distance(v), name);
   }
 }
 
