@@ -38,11 +38,11 @@ void check_refusal(const std::invalid_argument& e)
   if(message.empty() || message.find('\n') != std::string_view::npos) failure("a refusal is not one line");
 }
 
-void check_mesh(const Smvg_example::Triangle_mesh_file& file)
+void check_mesh(const Smvg_example::Triangle_mesh_file& file, const Smvg_example::Triangle_soup& soup_read)
 {
   const Mesh& mesh = file.mesh;
   if(!mesh.is_valid(false)) failure("the mesh is not valid");
-  if(num_faces(mesh) != file.file_faces.size()) failure("faces were lost");
+  if(num_faces(mesh) != soup_read.triangles.size()) failure("faces were lost");
   if(file.conversion.soup_vertex.size() != num_vertices(mesh)) failure("soup_vertex does not number every vertex");
   // The mesh's faces, as a soup, are a polygon mesh, and its faces the file's up to orientation.
   std::vector<std::vector<std::size_t> > faces;
@@ -54,7 +54,8 @@ void check_mesh(const Smvg_example::Triangle_mesh_file& file)
       faces.back().push_back(std::size_t(v));
       soup.push_back(file.conversion.soup_vertex[std::size_t(v)]);
     }
-    std::vector<std::size_t> expected(file.file_faces[f].begin(), file.file_faces[f].end());
+    if(file.file_face(fd) != soup_read.triangles[f]) failure("a face does not start at the file's first corner");
+    std::vector<std::size_t> expected(soup_read.triangles[f].begin(), soup_read.triangles[f].end());
     std::sort(soup.begin(), soup.end());
     std::sort(expected.begin(), expected.end());
     if(soup != expected) failure("a face differs from the file's");
@@ -108,13 +109,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for(Smvg_example::Mesh_format format : { Smvg_example::Mesh_format::off, Smvg_example::Mesh_format::obj,
                                            Smvg_example::Mesh_format::ply, Smvg_example::Mesh_format::stl }) {
     Smvg_example::Triangle_mesh_file file;
+    Smvg_example::Triangle_soup soup;
     try {
       Smvg_example::read_triangle_mesh(bytes, format, file);
+      Smvg_example::read_triangle_soup(bytes, format, soup);   // the faces as the file gives them
     } catch(const std::invalid_argument& e) {
       check_refusal(e);
       continue;
     }
-    check_mesh(file);
+    check_mesh(file, soup);
     try {
       propagate(file);
     } catch(const std::invalid_argument& e) {   // a mesh the library refuses (edges too short to square)

@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_vtp_geodesic/triangle_soup_to_surface_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <new>
 #include <stdexcept>
@@ -30,9 +31,20 @@ struct Triangle_mesh_file
 {
   Mesh mesh;
   std::size_t file_vertices = 0;
-  /// the file's faces, with the file's vertex order (the mesh's may be reversed)
-  std::vector<std::array<std::size_t, 3> > file_faces;
   CGAL::Surface_mesh_vtp_geodesics_3::Triangle_soup_conversion conversion;
+
+  // Face f as the file gives it, its file vertices in the file's order (the
+  // mesh's face starts at the same corner, and runs the other way if it was
+  // reversed; see triangle_soup_to_surface_mesh()).
+  std::array<std::size_t, 3> file_face(Mesh::Face_index f) const
+  {
+    const Mesh::Halfedge_index h = mesh.halfedge(f);
+    const bool reversed = std::binary_search(conversion.flipped_faces.begin(), conversion.flipped_faces.end(), std::size_t(f));
+    const Mesh::Halfedge_index second = reversed ? mesh.prev(h) : mesh.next(h);
+    const Mesh::Halfedge_index third = reversed ? mesh.next(h) : mesh.prev(h);
+    return {{ file_vertex(mesh.source(h)), file_vertex(mesh.source(second)), file_vertex(mesh.source(third)) }};
+  }
+  std::size_t file_vertex(Mesh::Vertex_index v) const { return conversion.soup_vertex[std::size_t(v)]; }
 };
 
 // Reads `bytes` in `format`; throws std::invalid_argument with a one-line message.
@@ -42,7 +54,6 @@ inline void read_triangle_mesh(std::string_view bytes, Mesh_format format, Trian
   read_triangle_soup(bytes, format, soup);
   file.conversion = CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(soup.points, soup.triangles, file.mesh);
   file.file_vertices = soup.points.size();
-  file.file_faces.swap(soup.triangles);
 }
 
 // Reads the file at `path`, in the format of its extension; on failure,

@@ -470,7 +470,7 @@ public:
     return r;
   }
 
-  std::size_t file_vertex(vertex_descriptor v) const { return m_file.conversion.soup_vertex[std::size_t(v)]; }
+  std::size_t file_vertex(vertex_descriptor v) const { return m_file.file_vertex(v); }
 
   vertex_descriptor vertex(long long v, const std::string& what) const
   {
@@ -483,7 +483,7 @@ public:
   // The location of a source argument, its coordinates checked.
   Face_location location(const Source_argument& s) const
   {
-    const long long nf = static_cast<long long>(m_file.file_faces.size());
+    const long long nf = static_cast<long long>(num_faces(m_file.mesh));
     // Written coordinates are checked as written, but their sum only to the
     // library's tolerance: 0.1,0.2,0.7 does not sum to 1 in double.
     const double tolerance = 1e-9;
@@ -510,7 +510,7 @@ public:
     // From the file's vertex order to the mesh face's halfedge order, which
     // orientation may have reversed; a corner may be a copy of a split vertex.
     const face_descriptor fd(static_cast<Mesh::size_type>(f));
-    const std::array<std::size_t, 3>& file = m_file.file_faces[static_cast<std::size_t>(f)];
+    const std::array<std::size_t, 3> file = m_file.file_face(fd);
     std::array<double, 3> b{{0, 0, 0}};
     int k = 0;
     for(halfedge_descriptor h : halfedges_around_face(halfedge(fd, m_file.mesh), m_file.mesh)) {
@@ -698,7 +698,7 @@ void run_batch(const Options& options, const Smvg_example::Triangle_mesh_file& f
                   "\"pseudo_source_emissions\": %zu, \"unreachable\": %zu, \"max_distance\": %.17g, "
                   "\"memory_bytes\": %zu}\n",
                   options.kernel.c_str(), Traits::Pruning_rules::name(), Traits::Secondary_merge::name(),
-                  Traits::Wavefront_management::name(), n, file.file_faces.size(), matrix.rows, sources, matrix.threads,
+                  Traits::Wavefront_management::name(), n, num_faces(file.mesh), matrix.rows, sources, matrix.threads,
                   s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
                   s.windows_propagated, s.peak_live_windows, s.vertices_popped, s.pseudo_source_emissions,
                   s.unreachable_vertices, r.max_distance,
@@ -749,7 +749,7 @@ void run_point_to_point(const Options& options, const Smvg_example::Triangle_mes
                   "\"pruned_off_goal\": %zu, \"approximate_pruned_off_goal\": %zu, \"peak_windows\": %zu, "
                   "\"vertices_popped\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu}\n",
                   options.kernel.c_str(), Traits::Pruning_rules::name(), Traits::Secondary_merge::name(),
-                  Traits::Wavefront_management::name(), indices.number_of_vertices(), file.file_faces.size(),
+                  Traits::Wavefront_management::name(), indices.number_of_vertices(), num_faces(file.mesh),
                   targets.size(), preprocessing_s + searches_s, preprocessing_s, searches_s, exact.propagation_time_s,
                   approximate.propagation_time_s, exact.windows_propagated, approximate.windows_propagated,
                   exact.pruned_off_goal, approximate.pruned_off_goal,
@@ -853,7 +853,7 @@ void run(const Options& options, const Smvg_example::Triangle_mesh_file& file, c
                   "\"unreachable\": %zu, \"max_distance\": %.17g, \"memory_bytes\": %zu, "
                   "\"approximation\": %.17g, \"merged_windows\": %zu, \"max_error_bound\": %.17g}\n",
                   options.kernel.c_str(), PruningRules::name(), SecondaryMerge::name(), Management::name(),
-                  indices.number_of_vertices(), file.file_faces.size(), geodesic.sources().size(), targets.size(),
+                  indices.number_of_vertices(), num_faces(file.mesh), geodesic.sources().size(), targets.size(),
                   full_field || targets.empty() ? "false" : "true",
                   s.preprocessing_time_s + s.propagation_time_s, s.preprocessing_time_s, s.propagation_time_s,
                   s.windows_propagated, s.peak_live_windows, s.recorded_windows, s.vertices_popped,

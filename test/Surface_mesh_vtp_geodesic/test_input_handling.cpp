@@ -16,6 +16,7 @@ namespace {
 using namespace vtp_test;
 namespace smvg = CGAL::Surface_mesh_vtp_geodesics_3;
 typedef std::array<std::size_t, 3> Triangle;
+typedef Mesh::Halfedge_index halfedge_descriptor;
 typedef CGAL::Surface_mesh_vtp_geodesic<Mesh> Geodesic;
 
 struct Soup
@@ -113,6 +114,30 @@ TEST(Triangle_soup, a_flipped_face_is_flipped_back_and_the_distances_are_unchang
     for(std::size_t f = 0; f < good.triangles.size(); ++f)
       ASSERT_EQ(soup_face(m, c, f), cyclic({good.triangles[f][0], good.triangles[f][1], good.triangles[f][2]})) << f;
     EXPECT_EQ(vtp_distances(m, vertex_descriptor(7)), vtp_distances(reference, vertex_descriptor(7)));
+  }
+}
+
+// Side k of a soup face is then the k-th halfedge of the mesh face from
+// halfedge(f) (backwards for a reversed face): what the tool's edge sources
+// `e:3f+k:t` and face coordinates in the file's order rely on.
+TEST(Triangle_soup, each_face_starts_at_the_soups_first_corner)
+{
+  Soup elephant = read_soup(cgal_mesh_path("elephant.off"));
+  for(std::size_t f = 0; f < elephant.triangles.size(); f += 3)   // faces that start at another corner
+    std::rotate(elephant.triangles[f].begin(), elephant.triangles[f].begin() + 1 + f % 2, elephant.triangles[f].end());
+  std::swap(elephant.triangles[1234][1], elephant.triangles[1234][2]);   // reversed back
+  for(const Soup& s : { elephant, pinched_tetrahedra() }) {
+    Mesh m;
+    const smvg::Triangle_soup_conversion c = smvg::triangle_soup_to_surface_mesh(s.points, s.triangles, m);
+    for(std::size_t f = 0; f < s.triangles.size(); ++f) {
+      const bool reversed = std::binary_search(c.flipped_faces.begin(), c.flipped_faces.end(), f);
+      const halfedge_descriptor h = halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)), m);
+      const halfedge_descriptor second = reversed ? prev(h, m) : next(h, m);
+      const halfedge_descriptor third = reversed ? next(h, m) : prev(h, m);
+      ASSERT_EQ((Triangle{{c.soup_vertex[std::size_t(source(h, m))], c.soup_vertex[std::size_t(source(second, m))],
+                           c.soup_vertex[std::size_t(source(third, m))]}}), s.triangles[f])
+        << "face " << f << (reversed ? " (reversed)" : "");
+    }
   }
 }
 
