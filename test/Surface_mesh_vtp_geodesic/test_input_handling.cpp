@@ -117,9 +117,10 @@ TEST(Triangle_soup, a_flipped_face_is_flipped_back_and_the_distances_are_unchang
   }
 }
 
-// Side k of a soup face is then the k-th halfedge of the mesh face from
-// halfedge(f) (backwards for a reversed face): what the tool's edge sources
-// `e:3f+k:t` and face coordinates in the file's order rely on.
+// The halfedges of a mesh face from halfedge(f) on leave the soup face's
+// corners in the soup's order (backwards for a reversed face): what the
+// tool's edge sources `e:3f+k:t` and face coordinates in the file's order
+// rely on.
 TEST(Triangle_soup, each_face_starts_at_the_soups_first_corner)
 {
   Soup elephant = read_soup(cgal_mesh_path("elephant.off"));

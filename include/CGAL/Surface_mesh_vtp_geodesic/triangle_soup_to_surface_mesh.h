@@ -88,9 +88,9 @@ private:
   indices, as read from a file -- without welding points, so that the file's
   numbering survives: vertex `i` of `mesh` is `points[i]` (isolated points
   included, duplicate points stay distinct vertices) and face `f` of `mesh`
-  is `triangles[f]`, with `halfedge(f, mesh)` leaving its first corner, so
-  that side `k` of the soup's face is the `k`-th halfedge of the face from
-  there (the `k`-th backwards, for a face that was reversed).
+  is `triangles[f]`, with `halfedge(f, mesh)` leaving its first corner: the
+  sources of the face's halfedges from there on are its corners in the
+  soup's order (going backwards, with `prev`, for a face that was reversed).
 
   A soup that a halfedge data structure cannot hold as it is, but that is a
   surface, is repaired:
