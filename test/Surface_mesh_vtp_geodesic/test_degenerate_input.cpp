@@ -686,6 +686,34 @@ TEST(Zero_area_faces, a_vertex_only_in_needles_along_a_line_is_reached)
   expect_straight_line_from_every_vertex("flat_square_with_a_needle_fan_35.off");
 }
 
+// Not every flat-looking mesh is flat: vertex 6 of this corner of a square
+// (reduced from a hostile sweep) lies 8e-12 beyond vertex 5, in three faces
+// whose angles at 6 sum to about 1e-12, a spike, so the surface is not the
+// plane there and the straight line from 2 is no path.  A path reaches a
+// spike along one of its edges: from 5, which sees 2 across the faces
+// (2, 5, 3) and (4, 5, 2), so the distance is |2 5| + |5 6|, 1.6e-11 longer
+// than the straight line (512-bit MPFR agrees).
+TEST(Zero_area_faces, a_spike_is_reached_along_one_of_its_edges)
+{
+  std::vector<Point_3> points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  ASSERT_TRUE(CGAL::IO::read_polygon_soup(std::string(SMVG_TEST_DATA_DIR) + "/inputs/flat_square_with_a_spike_swept.off",
+                                          points, triangles));
+  Mesh m;   // as the tool reads it: the reduction left vertex 4 a pinch of two fans, split and glued back
+  const CGAL::Surface_mesh_vtp_geodesics_3::Triangle_soup_conversion c =
+    CGAL::Surface_mesh_vtp_geodesics_3::triangle_soup_to_surface_mesh(points, triangles, m);
+  const vertex_descriptor s(2), beside(5), spike(6);
+  const double via = std::sqrt(CGAL::squared_distance(m.point(s), m.point(beside))) +
+                     std::sqrt(CGAL::squared_distance(m.point(beside), m.point(spike)));
+  const double straight = std::sqrt(CGAL::squared_distance(m.point(s), m.point(spike)));
+  ASSERT_GT(via - straight, 1e-11);
+  Geodesic g(m, CGAL::parameters::vertex_index_map(CGAL::Surface_mesh_vtp_geodesics_3::soup_vertex_map(c)));
+  g.add_source(s);
+  g.propagate();
+  EXPECT_NEAR(g.distance(spike), via, 1e-15 * via);
+  EXPECT_NEAR(g.distance(beside), std::sqrt(CGAL::squared_distance(m.point(s), m.point(beside))), 1e-15);
+}
+
 // Every rule set handles them alike (they share the emission, not the pruning).
 template <class Rules>
 void expect_rule_set_is_euclidean(const Soup& s, std::size_t first_new_vertex)
