@@ -687,12 +687,12 @@ TEST(Zero_area_faces, a_vertex_only_in_needles_along_a_line_is_reached)
 }
 
 // Not every flat-looking mesh is flat: vertex 6 of this corner of a square
-// (reduced from a hostile sweep) lies 8e-12 beyond vertex 5, in three faces
+// (reduced from a hostile sweep) lies 8e-12 from vertex 5, in three faces
 // whose angles at 6 sum to about 1e-12, a spike, so the surface is not the
 // plane there and the straight line from 2 is no path.  A path reaches a
-// spike along one of its edges: from 5, which sees 2 across the faces
-// (2, 5, 3) and (4, 5, 2), so the distance is |2 5| + |5 6|, 1.6e-11 longer
-// than the straight line (512-bit MPFR agrees).
+// spike along one of its edges: from 5, joined to 2 by an edge, so the
+// distance is |2 5| + |5 6|, 1.6e-11 longer than the straight line (512-bit
+// MPFR agreed on the mesh before the reduction).
 TEST(Zero_area_faces, a_spike_is_reached_along_one_of_its_edges)
 {
   std::vector<Point_3> points;
