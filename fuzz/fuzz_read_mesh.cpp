@@ -54,7 +54,7 @@ void check_mesh(const Smvg_example::Triangle_mesh_file& file, const Smvg_example
       faces.back().push_back(std::size_t(v));
       soup.push_back(file.conversion.soup_vertex[std::size_t(v)]);
     }
-    if(file.file_face(fd) != soup_read.triangles[f]) failure("a face does not start at the file's first corner");
+    if(file.file_face(fd) != soup_read.triangles[f]) failure("a face's halfedge does not end at the file's first corner");
     std::vector<std::size_t> expected(soup_read.triangles[f].begin(), soup_read.triangles[f].end());
     std::sort(soup.begin(), soup.end());
     std::sort(expected.begin(), expected.end());

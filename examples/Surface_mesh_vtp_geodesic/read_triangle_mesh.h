@@ -34,15 +34,15 @@ struct Triangle_mesh_file
   CGAL::Surface_mesh_vtp_geodesics_3::Triangle_soup_conversion conversion;
 
   // Face f as the file gives it, its file vertices in the file's order (the
-  // mesh's face starts at the same corner, and runs the other way if it was
-  // reversed; see triangle_soup_to_surface_mesh()).
+  // mesh face's halfedge ends at the file's first corner, and the face runs
+  // the other way if it was reversed; see triangle_soup_to_surface_mesh()).
   std::array<std::size_t, 3> file_face(Mesh::Face_index f) const
   {
     const Mesh::Halfedge_index h = mesh.halfedge(f);
     const bool reversed = std::binary_search(conversion.flipped_faces.begin(), conversion.flipped_faces.end(), std::size_t(f));
     const Mesh::Halfedge_index second = reversed ? mesh.prev(h) : mesh.next(h);
     const Mesh::Halfedge_index third = reversed ? mesh.next(h) : mesh.prev(h);
-    return {{ file_vertex(mesh.source(h)), file_vertex(mesh.source(second)), file_vertex(mesh.source(third)) }};
+    return {{ file_vertex(mesh.target(h)), file_vertex(mesh.target(second)), file_vertex(mesh.target(third)) }};
   }
   std::size_t file_vertex(Mesh::Vertex_index v) const { return conversion.soup_vertex[std::size_t(v)]; }
 };

@@ -117,7 +117,7 @@ TEST(Triangle_soup, a_flipped_face_is_flipped_back_and_the_distances_are_unchang
   }
 }
 
-// The halfedges of a mesh face from halfedge(f) on leave the soup face's
+// The halfedges of a mesh face from halfedge(f) on end at the soup face's
 // corners in the soup's order (backwards for a reversed face): what the
 // tool's edge sources `e:3f+k:t` and face coordinates in the file's order
 // rely on.
@@ -135,8 +135,8 @@ TEST(Triangle_soup, each_face_starts_at_the_soups_first_corner)
       const halfedge_descriptor h = halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)), m);
       const halfedge_descriptor second = reversed ? prev(h, m) : next(h, m);
       const halfedge_descriptor third = reversed ? next(h, m) : prev(h, m);
-      ASSERT_EQ((Triangle{{c.soup_vertex[std::size_t(source(h, m))], c.soup_vertex[std::size_t(source(second, m))],
-                           c.soup_vertex[std::size_t(source(third, m))]}}), s.triangles[f])
+      ASSERT_EQ((Triangle{{c.soup_vertex[std::size_t(target(h, m))], c.soup_vertex[std::size_t(target(second, m))],
+                           c.soup_vertex[std::size_t(target(third, m))]}}), s.triangles[f])
         << "face " << f << (reversed ? " (reversed)" : "");
     }
   }

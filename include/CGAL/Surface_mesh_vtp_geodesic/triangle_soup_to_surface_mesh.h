@@ -88,8 +88,8 @@ private:
   indices, as read from a file -- without welding points, so that the file's
   numbering survives: vertex `i` of `mesh` is `points[i]` (isolated points
   included, duplicate points stay distinct vertices) and face `f` of `mesh`
-  is `triangles[f]`, with `halfedge(f, mesh)` leaving its first corner: the
-  sources of the face's halfedges from there on are its corners in the
+  is `triangles[f]`, with `halfedge(f, mesh)` ending at its first corner: the
+  targets of the face's halfedges from there on are its corners in the
   soup's order (going backwards, with `prev`, for a face that was reversed).
 
   A soup that a halfedge data structure cannot hold as it is, but that is a
@@ -278,13 +278,15 @@ Triangle_soup_conversion triangle_soup_to_surface_mesh(const PointRange& points,
   // Euler::add_face drops a face it cannot add: that would be a bug above.
   if(num_faces(mesh) != nf || num_vertices(mesh) != mesh_points.size())
     throw std::logic_error("triangle_soup_to_surface_mesh: the oriented, split soup is not a polygon mesh");
-  // Each face from the soup's first corner, which the flip above keeps first.
+  // Each face's halfedge ends at the soup's first corner, which the flip
+  // above keeps first (polygon_soup_to_polygon_mesh's own choice: keeping it
+  // keeps the propagation's layout, hence its windows, as they were).
   typedef typename Surface_mesh<Point>::Face_index Face_index;
   typedef typename Surface_mesh<Point>::Vertex_index Vertex_index;
   for(std::size_t f = 0; f < nf; ++f) {
     const Face_index fd(static_cast<typename Surface_mesh<Point>::size_type>(f));
     auto h = mesh.halfedge(fd);
-    while(mesh.source(h) != Vertex_index(mesh_triangles[f][0])) h = mesh.next(h);
+    while(mesh.target(h) != Vertex_index(mesh_triangles[f][0])) h = mesh.next(h);
     mesh.set_halfedge(fd, h);
   }
   return conversion;
